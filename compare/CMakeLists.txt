@@ -5,6 +5,7 @@ add_library(rampart_compare STATIC
   src/pack_job.cpp
   src/dlo_job.cpp
   src/dem_wall_job.cpp
+  src/wall_backfill.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

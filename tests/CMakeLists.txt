@@ -26,6 +26,7 @@ rampart_test(test_compare compare
   compare/test_case_file.cpp
   compare/test_output.cpp
   compare/test_cli.cpp
+  compare/test_shipped_cases.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"

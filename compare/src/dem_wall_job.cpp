@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "rampart/compare/wall_backfill.hpp"
 #include "rampart/version.hpp"
 
 namespace rampart::compare {
@@ -107,12 +108,11 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   o.wall.friction = c.get_double("wall.friction");
   o.wall.velocity = c.get_double("wall.velocity");
   o.wall.travel = c.get_double("wall.travel");
+  // Voronoi cells come from wall_backfill_from_case, not from the scene.
   const std::string& shape = c.get_string("particles.shape");
-  if (!packing::parse_shape_family(shape, &o.particles.shape))
-    throw InputError("particles.shape = \"" + shape +
-                         "\": the DEM wall takes disc, dodecagon, hexagon or "
-                         "ngon here (Voronoi backfills come "
-                         "through packings)",
+  if (shape != "voronoi" &&
+      !packing::parse_shape_family(shape, &o.particles.shape))
+    throw InputError("particles.shape = \"" + shape + "\": unknown shape",
                      "particles.shape");
   o.particles.size = c.get_double("particles.size");
   o.particles.size_max = c.get_double("particles.size_max");
@@ -180,7 +180,8 @@ class ProgressReport {
 nlohmann::json run_dem_wall_job(const Case& c,
                                 const std::filesystem::path& dir) {
   const dem::WallSceneOptions o = dem_wall_options(c);
-  dem::WallScene scene(o);
+  WallBackfillResult backfill = wall_backfill_from_case(c, o);
+  dem::WallScene scene(o, std::move(backfill.backfill));
   ProgressReport progress;
   scene.set_progress(
       [&progress](const dem::WallRow& row, double f) { progress(row, f); });
@@ -204,6 +205,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
       {"K_critical", s.K_critical},
       {"K_at_0.5pct", number_or_null(s.K_at_half_percent)},
       {"delta_mobilised_critical", s.delta_critical_deg},
+      {"particle_size", scene.particle_size()},
       {"H0", s.H0},
       {"W", s.W},
       {"d_over_H_final", s.d_over_h_final},
@@ -214,6 +216,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
       {"ms_per_step", s.ms_per_step},
       {"state_hash", std::to_string(r.final_hash)},
       {"termination", dem::termination_name(r.status.kind)},
+      {"backfill", backfill.summary},
       {"rampart_version", kVersion},
       {"case", c.to_json()}};
   prepare_output_dir(dir);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "rampart/dem/deposition.hpp"
@@ -16,6 +17,13 @@ using namespace wall_detail;
 double mean_diameter(const packing::ParticleList& list) {
   double sum = 0.0;
   for (const auto& p : list) sum += 2.0 * bounding_radius(p.shape);
+  return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
+}
+
+double mean_equivalent_diameter(const packing::ParticleList& list) {
+  double sum = 0.0;
+  for (const auto& p : list)
+    sum += std::sqrt(4.0 * p.shape.area() / std::numbers::pi);
   return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
 }
 
@@ -159,6 +167,24 @@ bool WallSceneOptions::validate(std::string* why) const {
   return true;
 }
 
+int wall_deposit_count(const WallSceneOptions& options, double d,
+                       double mean_area) {
+  const double H = options.wall.height_particles * d;
+  const double W = options.wall.width_ratio * H;
+  const double base =
+      options.wall.condition == WallCondition::kB ? kWallBaseSizes * d : 0.0;
+  const double fill = base + H + kTrimSizes * d;
+  return static_cast<int>(
+      std::ceil(kCountMargin * W * fill * kSolidFraction / mean_area));
+}
+
+packing::Rect wall_in_situ_domain(const WallSceneOptions& options, double d) {
+  const double H = options.wall.height_particles * d;
+  const double base =
+      options.wall.condition == WallCondition::kB ? kWallBaseSizes * d : 0.0;
+  return {0.0, 0.0, options.wall.width_ratio * H, base + H};
+}
+
 WallBackfill WallBackfill::deposited(packing::ParticleList particles) {
   WallBackfill b;
   b.particles = std::move(particles);
@@ -235,13 +261,11 @@ RunStatus WallScene::build() {
     d_ = mean_diameter(sample);
     H_target_ = options_.wall.height_particles * d_;
     W_ = options_.wall.width_ratio * H_target_;
-    y_ref_ = condition_b ? kWallBaseSizes * d_ : 0.0;
-    const double fill = y_ref_ + H_target_ + kTrimSizes * d_;
-    const int count = static_cast<int>(std::ceil(
-        kCountMargin * W_ * fill * kSolidFraction / mean_area(sample)));
+    const int count = wall_deposit_count(options_, d_, mean_area(sample));
     particles_ = packing::make_particles(count, options_.shape_options());
   }
-  d_ = mean_diameter(particles_);
+  d_ = backfill_ ? mean_equivalent_diameter(particles_)
+                 : mean_diameter(particles_);
   int max_id = -1;
   for (const auto& p : particles_) {
     if (p.id < 0)

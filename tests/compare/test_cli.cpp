@@ -244,12 +244,45 @@ TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {
   for (const auto& [set, key] :
        std::array<std::pair<const char*, const char*>, 2>{
            {{"--set wall.friction=1.5", "wall.friction"},
-            {"--set particles.shape=voronoi", "particles.shape"}}}) {
+            {"--set packing.skin=0.2", "packing.skin"}}}) {
     const fs::path bad = fresh_dir("dem_wall_bad");
     const CliRun b = rampart("dem wall --case " + wall_case + " " + set +
                              " --out " + bad.string());
     EXPECT_EQ(b.code, 2) << b.out;
     EXPECT_NE(b.out.find(key), std::string::npos) << b.out;
     EXPECT_FALSE(fs::exists(bad / "summary.json"));
+  }
+}
+
+// Voronoi backfills from case files, shrunk to 6 particle sizes: deposited
+// cells and the chamfered in-situ packing (placed, not deposited: every
+// tessellation cell becomes a particle).
+TEST(Cli, DemWallTakesVoronoiBackfillsFromCaseFiles) {
+  const std::string quick =
+      " --set wall.height_particles=6 --set wall.width_ratio=2.5 --set "
+      "wall.travel=0.02 --out ";
+  for (const char* name :
+       {"wall_B_passive_voronoi", "wall_B_passive_insitu_chamfered"}) {
+    const fs::path d = fresh_dir(name);
+    const CliRun r =
+        rampart("dem wall --case " + std::string(RAMPART_SOURCE_DIR) +
+                "/cases/" + name + ".toml" + quick + d.string());
+    ASSERT_EQ(r.code, 0) << name << "\n" << r.out;
+    const auto s = read_json(d / "summary.json");
+    const auto& backfill = s["backfill"];
+    const bool in_situ = backfill["method"] == "in_situ";
+    EXPECT_EQ(in_situ, std::string(name).find("insitu") != std::string::npos);
+    if (in_situ) {
+      EXPECT_EQ(s["particles"], backfill["cells"]) << name;
+      // Chamfer 0.1 opens voids at every vertex; void-free would be ~0.
+      EXPECT_GT(backfill["void_ratio"].get<double>(), 0.01) << name;
+    } else {
+      // Trimming removes the cells above the surface.
+      EXPECT_LT(s["particles"].get<int>(), backfill["cells"].get<int>());
+    }
+    // Cells of equivalent diameter 1 m (a mean of sqrt(area) sits a little
+    // under sqrt of the mean area for any spread of areas).
+    EXPECT_NEAR(s["particle_size"].get<double>(), 1.0, 0.03) << name;
+    EXPECT_GT(s["K_peak"].get<double>(), 1.0) << name;
   }
 }

@@ -113,12 +113,15 @@ struct WallSceneOptions {
   packing::ShapeOptions shape_options() const;
 };
 
-// A backfill given instead of generated shapes. Deposited: the particle
-// shapes are dropped like generated ones (e.g. Voronoi particles).
-// In situ: the particles are placed where they are (a packing of
-// skin-shrunk cells), the domain's lower-left corner moved to (0, 0), so
-// W = domain width; the retained height is the domain height (A) or the
-// domain height minus 5 d (B). No deposition, no trim.
+// A backfill given instead of generated shapes. Its particle size d is
+// the mean equivalent diameter sqrt(4 A / pi) (methods §1: the size of a
+// Voronoi cell). Deposited: the particle shapes are dropped like
+// generated ones (e.g. Voronoi particles); make as many as
+// wall_deposit_count asks for. In situ: the particles are placed where
+// they are (a packing of skin-shrunk cells), the domain's lower-left
+// corner moved to (0, 0), so W = domain width; the retained height is the
+// domain height (A) or the domain height minus 5 d (B); wall_in_situ_domain
+// gives the domain the options describe. No deposition, no trim.
 struct WallBackfill {
   packing::ParticleList particles;
   bool in_situ = false;
@@ -127,6 +130,16 @@ struct WallBackfill {
   static WallBackfill deposited(packing::ParticleList particles);
   static WallBackfill placed(const packing::Packing& packing);
 };
+
+// The number of particles of mean size d (m) and mean area (m2) the
+// scene deposits: the fill (wall base in B, retained height and the trim
+// allowance of 1.5 d) over the width W at an assumed solid fraction of
+// 0.8, plus 5 %.
+int wall_deposit_count(const WallSceneOptions& options, double d,
+                       double mean_area);
+// The domain an in-situ packing of cells of size d fills: W wide and
+// (retained height + wall base in B) high, lower-left corner at (0, 0).
+packing::Rect wall_in_situ_domain(const WallSceneOptions& options, double d);
 
 struct WallResult {
   RunStatus status;  // how the run ended; rows hold what was measured

@@ -1,0 +1,43 @@
+// Every case file shipped in cases/ loads, validates and (for the DEM
+// wall) turns into scene options and a backfill the scene accepts, so a
+// typo in a shipped case fails here rather than in a user's long run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "rampart/compare/case_file.hpp"
+#include "rampart/compare/dem_wall_job.hpp"
+#include "rampart/compare/wall_backfill.hpp"
+
+namespace rampart::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ShippedCases, EveryCaseLoadsAndEveryWallCaseBuildsItsScene) {
+  int wall_cases = 0;
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(RAMPART_SOURCE_DIR) / "cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    Case c;
+    ASSERT_NO_THROW(c = load_case_file(entry.path(), {}));
+    if (c.get_string("scene.kind") != "wall") continue;
+    ++wall_cases;
+    // The documented quick version keeps every wall case small.
+    c.set("wall.height_particles", std::int64_t{8});
+    c.set("wall.travel", 0.05);
+    dem::WallSceneOptions o;
+    ASSERT_NO_THROW(o = dem_wall_options(c));
+    WallBackfillResult backfill;
+    ASSERT_NO_THROW(backfill = wall_backfill_from_case(c, o));
+    dem::WallScene scene(o, std::move(backfill.backfill));
+    const dem::RunStatus s = scene.build();
+    EXPECT_FALSE(s.failed()) << s.message;
+  }
+  EXPECT_GE(wall_cases, 12);
+}
+
+}  // namespace
+}  // namespace rampart::compare
