@@ -1,14 +1,18 @@
 // DEM engine benchmark: ms per Box2D step against particle count for
-// discs, dodecagons (two fixtures each) and Voronoi particles, with the
-// contact recorder on and off in the same run. Prints a table; decides
-// nothing.
+// discs, dodecagons (two fixtures each) and Voronoi particles, and what
+// the contact record adds. Prints a table; decides nothing.
 //
-// Scene: particles on a square lattice of spacing 1.05 d in a box, falling
+// Scene: particles on a square lattice of spacing 1.15 d in a box, falling
 // under gravity 9.81 m/s2 onto each other for `warmup` steps (so most are
-// in contact, as in a backfill), then `steps` steps timed, recorder on,
-// then the same scene rebuilt and timed with the recorder off.
+// in contact, as in a backfill). Then, in interleaved blocks on the same
+// scene, three modes are timed and their medians printed:
+//   bare       b2World::Step alone (the record is built only on demand);
+//   record     the whole contact record read after every step;
+//   wall_use   one body's record every step and the whole record every
+//              200 steps (what the wall scene reads).
 //
-//   build/bench_dem [--max-particles N] [--steps S] [--warmup W]
+//   build/bench_dem [--max-particles N] [--blocks B] [--block S]
+//                   [--warmup W]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -46,58 +50,94 @@ packing::ParticleList shapes(const std::string& kind, int count) {
   return packing::make_particles(count, o);
 }
 
-double ms_per_step(const packing::ParticleList& list, bool record, int warmup,
-                   int steps, int* made) {
+enum class Mode { kBare, kFullRecord, kOneBody };
+
+struct Timings {
+  double bare = 0, full = 0, one_body = 0;  // median ms per step
+  int made = 0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One scene, its three modes timed in interleaved blocks of `block` steps
+// (`blocks` rounds): the pile keeps evolving, and interleaving gives every
+// mode the same mix of states.
+Timings time_modes(const packing::ParticleList& list, int warmup, int blocks,
+                   int block) {
   dem::WorldOptions wo;
   wo.gravity = 9.81;
-  wo.record_contacts = record;
   dem::World world(wo);
   const int n = static_cast<int>(list.size());
   const int across =
       static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const double pitch = 1.15;
   const double w = across * pitch;
-  world.add_static_edge({0, 0}, {w, 0}, 0.4663);
+  const dem::BodyId base = world.add_static_edge({0, 0}, {w, 0}, 0.4663).id;
   world.add_static_edge({0, 0}, {0, 3 * w}, 0.4663);
   world.add_static_edge({w, 0}, {w, 3 * w}, 0.4663);
-  *made = 0;
+  Timings t;
   for (int i = 0; i < n; ++i) {
     packing::Particle p = list[static_cast<std::size_t>(i)];
     p.position = {(i % across + 0.5) * pitch, (i / across + 0.5) * pitch};
-    if (world.add_particle(p, 2660.0, 0.4663).ok()) ++*made;
+    if (world.add_particle(p, 2660.0, 0.4663).ok()) ++t.made;
   }
   world.run(warmup);
-  const auto t0 = std::chrono::steady_clock::now();
-  world.run(steps);
-  return 1e3 *
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-             .count() /
-         steps;
+  std::vector<double> ms[3];
+  for (int r = 0; r < blocks; ++r) {
+    for (Mode mode : {Mode::kBare, Mode::kFullRecord, Mode::kOneBody}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int s = 0; s < block; ++s) {
+        world.step();
+        if (mode == Mode::kFullRecord) world.contacts();
+        // A wall scene: one body's contacts every step, the whole record
+        // at the output rows (about every 200 steps by default).
+        if (mode == Mode::kOneBody) {
+          world.contact_force(base);
+          if (world.step_count() % 200 == 0) world.contacts();
+        }
+      }
+      ms[static_cast<int>(mode)].push_back(
+          1e3 *
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+              .count() /
+          block);
+    }
+  }
+  t.bare = median(ms[0]);
+  t.full = median(ms[1]);
+  t.one_body = median(ms[2]);
+  return t;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int max_particles = 10000, steps = 200, warmup = 100;
+  int max_particles = 10000, blocks = 9, block = 20, warmup = 100;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max-particles"))
       max_particles = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--steps"))
-      steps = std::max(1, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--blocks"))
+      blocks = std::max(1, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--block"))
+      block = std::max(1, std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--warmup"))
       warmup = std::max(0, std::atoi(argv[i + 1]));
   }
-  std::printf("%10s %10s %10s %14s %14s %10s\n", "shape", "particles", "bodies",
-              "ms/step_rec", "ms/step_bare", "overhead");
+  std::printf("%10s %10s %10s %12s %12s %12s %10s %10s\n", "shape", "particles",
+              "bodies", "ms_bare", "ms_record", "ms_wall_use", "record",
+              "wall_use");
   for (const char* kind : {"disc", "dodecagon", "voronoi"}) {
     for (int n : {500, 1000, 2000, 5000, 10000}) {
       if (n > max_particles) continue;
-      const packing::ParticleList list = shapes(kind, n);
-      int made = 0;
-      const double rec = ms_per_step(list, true, warmup, steps, &made);
-      const double bare = ms_per_step(list, false, warmup, steps, &made);
-      std::printf("%10s %10d %10d %14.3f %14.3f %9.1f%%\n", kind, n, made, rec,
-                  bare, 100.0 * (rec / bare - 1.0));
+      const Timings t = time_modes(shapes(kind, n), warmup, blocks, block);
+      std::printf("%10s %10d %10d %12.3f %12.3f %12.3f %9.1f%% %9.1f%%\n", kind,
+                  n, t.made, t.bare, t.full, t.one_body,
+                  100.0 * (t.full / t.bare - 1.0),
+                  100.0 * (t.one_body / t.bare - 1.0));
       std::fflush(stdout);
     }
   }

@@ -5,7 +5,10 @@ add_library(rampart_compare STATIC
   src/pack_job.cpp
   src/dlo_job.cpp
   src/dem_wall_job.cpp
-  src/wall_backfill.cpp
+  src/voronoi_backfill.cpp
+  src/scene_groups.cpp
+  src/dem_biaxial_job.cpp
+  src/small_strain_fit.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

@@ -8,13 +8,17 @@ add_library(rampart_dem STATIC
   src/options.cpp
   src/polygon_pieces.cpp
   src/contact_recorder.cpp
-  src/recording_listener.cpp
+  src/contact_collection.cpp
   src/blow_up_guard.cpp
   src/world.cpp
   src/deposition.cpp
   src/ramps.cpp
+  src/scene_options.cpp
   src/wall_measurements.cpp
   src/wall_scene.cpp
+  src/tensors.cpp
+  src/biaxial_measurements.cpp
+  src/biaxial_scene.cpp
 )
 target_include_directories(rampart_dem PUBLIC include PRIVATE src)
 target_include_directories(rampart_dem SYSTEM PRIVATE ${BOX2D_INCLUDE_DIR})

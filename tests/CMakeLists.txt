@@ -27,6 +27,7 @@ rampart_test(test_compare compare
   compare/test_output.cpp
   compare/test_cli.cpp
   compare/test_shipped_cases.cpp
+  compare/test_small_strain_fit.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
@@ -47,4 +48,5 @@ rampart_test(test_dem dem
   dem/test_contacts.cpp
   dem/test_deposition.cpp
   dem/test_wall_scene.cpp
+  dem/test_biaxial.cpp
 )

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "rampart/compare/case_file.hpp"
+#include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
 #include "rampart/compare/dlo_job.hpp"
 #include "rampart/compare/output.hpp"
@@ -52,9 +53,10 @@ nlohmann::json run_scene(const rc::Case& c, const fs::path& dir) {
   if (kind == "pack") return rc::run_pack_job(c, dir);
   if (kind == "dlo-wall") return rc::run_dlo_wall_job(c, dir);
   if (kind == "wall") return rc::run_dem_wall_job(c, dir);
+  if (kind == "biaxial") return rc::run_dem_biaxial_job(c, dir);
   throw rc::InputError("scene.kind = \"" + kind +
                            "\": this scene is not available yet (available: "
-                           "pack, dlo-wall, wall)",
+                           "pack, dlo-wall, wall, biaxial)",
                        "scene.kind");
 }
 
@@ -240,6 +242,15 @@ int main(int argc, char** argv) {
   dem_wall->add_option("--out", dem_out, "output folder")->required();
   dem_wall->add_flag("--json", dem_json, "print the summary JSON on stdout");
 
+  // rampart dem biaxial --case F [--set k=v]... --out DIR [--json]
+  auto* dem_biaxial = dem_cmd->add_subcommand(
+      "biaxial", "biaxial DEM test: series.csv, summary.json");
+  dem_biaxial->add_option("--case", dem_case, "case file (TOML)")->required();
+  dem_biaxial->add_option("--set", dem_overrides,
+                          "override a case field: key.path=value (repeatable)");
+  dem_biaxial->add_option("--out", dem_out, "output folder")->required();
+  dem_biaxial->add_flag("--json", dem_json, "print the summary JSON on stdout");
+
   // rampart dlo wall|footing ...
   auto* dlo_cmd = app.add_subcommand(
       "dlo", "limit analysis by discontinuity layout optimisation");
@@ -340,6 +351,14 @@ int main(int argc, char** argv) {
       rc::Case c = rc::load_case_file(dem_case, dem_overrides);
       c.set("scene.kind", std::string("wall"));
       report(rc::run_dem_wall_job(c, dir), dir, dem_json);
+    });
+  }
+  if (*dem_biaxial) {
+    const fs::path dir = dem_out;
+    return guarded(dir, [&] {
+      rc::Case c = rc::load_case_file(dem_case, dem_overrides);
+      c.set("scene.kind", std::string("biaxial"));
+      report(rc::run_dem_biaxial_job(c, dir), dir, dem_json);
     });
   }
   if (*wall) {

@@ -100,6 +100,13 @@ std::vector<FieldSpec> build_schema() {
     real("biaxial.confining_pressure", 1000.0, above(0), "Pa"),
     real("biaxial.platen_velocity", 0.005, above(0), "m/s"),
     real("biaxial.axial_strain_limit", 0.15, range(open(0), open(1)), "-; test stops at this axial strain"),
+    text("biaxial.protocol", "strength", one_of({"strength", "small-strain"}), "strength: shear to axial_strain_limit; small-strain: to deviatoric_strain_limit and report G0"),
+    real("biaxial.deviatoric_strain_limit", 2e-5, range(open(0), closed(0.1)), "-; small-strain stop, (e1 - e3) / 2 (0.002 %)"),
+    real("biaxial.platen_friction", 0.4663, in(0, 2), "-; friction of both platens"),
+    real("biaxial.rays_per_particle", 3.0, in(0.5, 20), "-; membrane rays per particle size of height"),
+    real("biaxial.servo_gain", 1.0, range(open(0), closed(100)), "-; platen speed / cap per relative stress error"),
+    integer("biaxial.servo_window", 30, in(1, 100000), "steps; the servo acts on the platen stress averaged over them"),
+    real("biaxial.confinement_tolerance", 0.01, range(open(0), closed(0.5)), "-; relative; confinement ends once the stress holds within it"),
 
     integer("dlo.nodes", 2000, at_least(4), "-; target number of nodes"),
     text("dlo.solver", "ipm", one_of({"ipm", "glpk", "ipopt"}), "LP solver"),

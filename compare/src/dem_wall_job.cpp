@@ -1,15 +1,14 @@
 #include "rampart/compare/dem_wall_job.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "rampart/compare/wall_backfill.hpp"
+#include "rampart/compare/voronoi_backfill.hpp"
 #include "rampart/version.hpp"
+#include "scene_groups.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -109,25 +108,7 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   o.wall.velocity = c.get_double("wall.velocity");
   o.wall.travel = c.get_double("wall.travel");
   // Voronoi cells come from wall_backfill_from_case, not from the scene.
-  const std::string& shape = c.get_string("particles.shape");
-  if (shape != "voronoi" &&
-      !packing::parse_shape_family(shape, &o.particles.shape))
-    throw InputError("particles.shape = \"" + shape + "\": unknown shape",
-                     "particles.shape");
-  o.particles.size = c.get_double("particles.size");
-  o.particles.size_max = c.get_double("particles.size_max");
-  o.particles.aspect_ratio = c.get_double("particles.aspect_ratio");
-  o.particles.vertices = static_cast<int>(c.get_int("particles.vertices"));
-  o.particles.density = c.get_double("particles.density");
-  o.particles.friction = c.get_double("particles.friction");
-  o.packing.skin = c.get_double("packing.skin");
-  o.dem.dt = c.get_double("dem.dt");
-  o.dem.velocity_iterations =
-      static_cast<int>(c.get_int("dem.velocity_iterations"));
-  o.dem.position_iterations =
-      static_cast<int>(c.get_int("dem.position_iterations"));
-  o.dem.gravity = c.get_double("dem.gravity");
-  o.dem.deposition_friction = c.get_double("dem.deposition_friction");
+  read_scene_groups(c, &o.particles, &o.packing, &o.dem);
   o.output.interval = c.get_double("output.interval");
   o.output.snapshots = c.get_doubles("output.snapshots");
   std::string why;
@@ -138,53 +119,19 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   return o;
 }
 
-// Progress on stderr: a bar redrawn in place on a terminal, else a plain
-// line every 10 % of the travel (design.md §4).
-class ProgressReport {
- public:
-  ProgressReport()
-      : terminal_(isatty(fileno(stderr)) != 0),
-        start_(std::chrono::steady_clock::now()) {}
-  void operator()(const dem::WallRow& row, double fraction) {
-    // The clock starts with the motion (row 0), not with deposition.
-    if (row.step == 0) start_ = std::chrono::steady_clock::now();
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
-            .count();
-    const double ms_per_step =
-        row.step > 0 ? 1e3 * elapsed / static_cast<double>(row.step) : 0.0;
-    const double left =
-        fraction > 0 ? std::max(0.0, elapsed * (1 - fraction) / fraction) : 0.0;
-    if (terminal_) {
-      const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 30);
-      std::fprintf(stderr,
-                   "\r[%-30s] d/H %.4f  K %.3f  %.2f ms/step  %.0f s left ",
-                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                   row.d_over_h, row.K_mean, ms_per_step, left);
-      if (fraction >= 1.0) std::fprintf(stderr, "\n");
-    } else if (fraction >= next_) {
-      std::fprintf(stderr,
-                   "rampart: wall %3.0f %%  d/H %.4f  K %.3f  %.2f ms/step  "
-                   "%.0f s left\n",
-                   100 * fraction, row.d_over_h, row.K_mean, ms_per_step, left);
-      next_ += 0.1;
-    }
-  }
-
- private:
-  bool terminal_;
-  std::chrono::steady_clock::time_point start_;
-  double next_ = 0.1;
-};
-
 nlohmann::json run_dem_wall_job(const Case& c,
                                 const std::filesystem::path& dir) {
   const dem::WallSceneOptions o = dem_wall_options(c);
-  WallBackfillResult backfill = wall_backfill_from_case(c, o);
-  dem::WallScene scene(o, std::move(backfill.backfill));
-  ProgressReport progress;
-  scene.set_progress(
-      [&progress](const dem::WallRow& row, double f) { progress(row, f); });
+  nlohmann::json backfill_summary;
+  dem::WallScene scene(o, wall_backfill_from_case(c, o, &backfill_summary));
+  ProgressLine progress("wall");
+  scene.set_progress([&progress](const dem::WallRow& row, double f) {
+    if (row.step == 0) progress.start();
+    char detail[64];
+    std::snprintf(detail, sizeof detail, "d/H %.4f  K %.3f", row.d_over_h,
+                  row.K_mean);
+    progress(f, row.step, detail);
+  });
   const dem::WallResult r = scene.run();
   if (r.status.kind == dem::Termination::kInvalidInput)
     throw InputError(r.status.message);
@@ -216,7 +163,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
       {"ms_per_step", s.ms_per_step},
       {"state_hash", std::to_string(r.final_hash)},
       {"termination", dem::termination_name(r.status.kind)},
-      {"backfill", backfill.summary},
+      {"backfill", backfill_summary},
       {"rampart_version", kVersion},
       {"case", c.to_json()}};
   prepare_output_dir(dir);

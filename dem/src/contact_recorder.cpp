@@ -45,7 +45,28 @@ void ContactRecorder::add_fixture_contact(
 }
 
 void ContactRecorder::end_step() {
-  std::sort(order_.begin(), order_.end());
+  // Group by pair: a counting sort on the lower id, then an insertion sort
+  // on the higher id within each (small) group, arrival order breaking
+  // ties. Linear in the contacts, where a comparison sort of all of them
+  // was the largest part of the recorder's cost.
+  std::uint32_t bodies = 0;
+  for (const auto& [key, index] : order_)
+    bodies = std::max(bodies, static_cast<std::uint32_t>(key >> 32) + 1);
+  start_.assign(bodies + 1, 0);
+  for (const auto& [key, index] : order_) ++start_[(key >> 32) + 1];
+  for (std::uint32_t a = 0; a < bodies; ++a) start_[a + 1] += start_[a];
+  sorted_.resize(order_.size());
+  for (const auto& entry : order_) sorted_[start_[entry.first >> 32]++] = entry;
+  for (std::uint32_t a = bodies; a > 0; --a) start_[a] = start_[a - 1];
+  start_[0] = 0;
+  for (std::uint32_t a = 0; a < bodies; ++a) {
+    auto* first = sorted_.data() + start_[a];
+    auto* last = sorted_.data() + start_[a + 1];
+    for (auto* i = first + 1; i < last; ++i)
+      for (auto* j = i; j > first && *j < *(j - 1); --j)
+        std::swap(*j, *(j - 1));
+  }
+  order_.swap(sorted_);
   pairs_.clear();
   points_.clear();
   for (std::size_t i = 0; i < order_.size();) {
@@ -68,9 +89,10 @@ void ContactRecorder::end_step() {
       pc.held = pc.held || r.held;
       ++pc.fixture_contacts;
     }
-    const double len = length(weighted);
-    if (pc.fixture_contacts > 1 && len > 0.0)
-      pc.normal = (1.0 / len) * weighted;
+    if (pc.fixture_contacts > 1) {
+      const double len = length(weighted);
+      if (len > 0.0) pc.normal = (1.0 / len) * weighted;
+    }
     pc.point_count = static_cast<int>(points_.size()) - pc.point_begin;
     pairs_.push_back(pc);
   }

@@ -155,7 +155,8 @@ WallRow WallScene::measure() const {
 
 Vec2 WallScene::wall_force(int* touching) const {
   const World& w = *world_;
-  const ContactRecorder& rec = w.contacts();
+  // The wall's own contacts: measured every step, so not the whole record.
+  const ContactRecorder& rec = w.contacts_of(wall_);
   const double dir = options_.wall.mode == WallMode::kPassive ? 1.0 : -1.0;
   // Only the retained soil's contacts on the wall face count. In condition
   // B the soil under the wall base also touches the wall's bottom face and

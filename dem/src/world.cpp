@@ -42,8 +42,6 @@ World::Impl::Impl(const WorldOptions& o)
     : options(checked(o)), world(b2Vec2(0.0f, -static_cast<float>(o.gravity))) {
   world.SetAllowSleeping(options.allow_sleeping);
   world.SetContinuousPhysics(options.continuous_physics);
-  world.SetContactListener(&listener);
-  listener.on = options.record_contacts;
 }
 
 const BodySlot& World::Impl::slot(BodyId id) const {
@@ -255,10 +253,13 @@ void World::wake_all() {
     if (s.body && s.kind != BodyKind::kStatic) s.body->SetAwake(true);
 }
 
+void World::apply_force(BodyId body, Vec2 force, Vec2 point) {
+  impl_->slot(body).body->ApplyForce(to_b2(force), to_b2(point), true);
+}
+
 void World::set_recording(bool on) {
   impl_->options.record_contacts = on;
-  impl_->listener.on = on;
-  if (!on) impl_->recorder.clear();
+  impl_->recorder_step = -1;
 }
 
 bool World::recording() const { return impl_->options.record_contacts; }
@@ -281,17 +282,8 @@ RunStatus World::step() {
     return m.failure;
   };
   if (!m.check_state(false, &message)) return fail("before step ");
-  const bool rec = m.options.record_contacts;
-  if (rec) {
-    m.recorder.begin_step(m.options.dt);
-    m.solved.clear();
-  }
   m.world.Step(static_cast<float>(m.options.dt), m.options.velocity_iterations,
                m.options.position_iterations);
-  if (rec) {
-    m.record_sleeping_contacts();
-    m.recorder.end_step();
-  }
   if (!m.check_state(true, &message)) {
     RunStatus s = fail("step ");
     s.steps = 1;
@@ -451,9 +443,12 @@ std::optional<RayHit> World::ray_cast(Vec2 from, Vec2 to,
   return cb.hit;
 }
 
-const ContactRecorder& World::contacts() const { return impl_->recorder; }
+const ContactRecorder& World::contacts() const { return impl_->all_contacts(); }
+const ContactRecorder& World::contacts_of(BodyId body) const {
+  return impl_->contacts_of(body);
+}
 Vec2 World::contact_force(BodyId body) const {
-  return impl_->recorder.total_force(body);
+  return impl_->contacts_of(body).total_force(body);
 }
 
 std::vector<FixtureContact> World::fixture_contacts(BodyId a, BodyId b) const {

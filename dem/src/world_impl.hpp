@@ -31,39 +31,25 @@ inline b2Vec2 to_b2(Vec2 v) {
   return {static_cast<float>(v.x), static_cast<float>(v.y)};
 }
 
-// Feeds PostSolve reports into the recorder and remembers which contacts
-// were solved this step (the others that touch are asleep).
-class RecordingListener : public b2ContactListener {
- public:
-  RecordingListener(ContactRecorder* recorder,
-                    std::vector<const b2Contact*>* solved)
-      : recorder_(recorder), solved_(solved) {}
-  void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override;
-  bool on = true;
-
- private:
-  ContactRecorder* recorder_;
-  std::vector<const b2Contact*>* solved_;
-};
-
 struct World::Impl {
   explicit Impl(const WorldOptions& o);
 
-  // Adds the touching contacts PostSolve skipped (sleeping islands) with
-  // the impulses stored at their last solve.
-  void record_sleeping_contacts();
+  // The last step's contact record (contact_collection.cpp): every
+  // touching contact, or only those of one body; built on demand.
+  void collect_contacts(ContactRecorder* out, BodyId only) const;
+  const ContactRecorder& all_contacts() const;  // cached per step
+  const ContactRecorder& contacts_of(BodyId body) const;
   // The blow-up guard (blow_up_guard.cpp): false with a message naming the
   // body and the quantity when the state is broken.
   bool check_state(bool after_step, std::string* message);
   const BodySlot& slot(BodyId id) const;
 
   WorldOptions options;
-  // Declared before `world` so they outlive it.
-  ContactRecorder recorder;
-  std::vector<const b2Contact*> solved;    // reported by PostSolve
-  std::vector<const b2Contact*> sleeping;  // touching, both bodies asleep
-  std::vector<char> reported;              // sleeping[k] was in `solved`
-  RecordingListener listener{&recorder, &solved};
+  // Caches of the contact record: filled on demand from Box2D's contact
+  // list, never during a step.
+  mutable ContactRecorder recorder;
+  mutable long recorder_step = -1;  // the step `recorder` describes
+  mutable ContactRecorder body_recorder;
   b2World world;
   std::vector<BodySlot> bodies;
   long steps = 0;

@@ -152,7 +152,7 @@ TEST(Cli, RunRejectsBadCasesWithExitTwo) {
   }
   const CliRun unknown =
       rampart("run " + std::string(RAMPART_SOURCE_DIR) +
-              "/cases/demo.toml --set scene.kind=biaxial --out " +
+              "/cases/demo.toml --set scene.kind=dlo-blocks --out " +
               (dir / "w").string());
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("scene.kind"), std::string::npos);
@@ -284,5 +284,45 @@ TEST(Cli, DemWallTakesVoronoiBackfillsFromCaseFiles) {
     // under sqrt of the mean area for any spread of areas).
     EXPECT_NEAR(s["particle_size"].get<double>(), 1.0, 0.03) << name;
     EXPECT_GT(s["K_peak"].get<double>(), 1.0) << name;
+  }
+}
+
+// The biaxial case shrunk to 10 particle sizes and 3 % axial strain runs
+// end to end through `dem biaxial` and `run`; bad values exit 2 naming the
+// key and leave no summary.
+TEST(Cli, DemBiaxialRunsTheQuickCaseAndRejectsBadInput) {
+  const std::string biaxial_case =
+      std::string(RAMPART_SOURCE_DIR) + "/cases/biaxial.toml";
+  const std::string quick =
+      " --set biaxial.width_particles=10 --set biaxial.axial_strain_limit=0.03";
+  const fs::path d = fresh_dir("dem_biaxial");
+  const CliRun r = rampart("dem biaxial --case " + biaxial_case + quick +
+                           " --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"summary.json", "series.csv", "case.resolved.toml"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  const auto s = read_json(d / "summary.json");
+  for (const char* k : {"phi_peak_deg", "axial_strain_at_peak", "phi_crit_deg",
+                        "void_ratio_initial", "coordination_initial",
+                        "coordination_crit", "G0", "particles", "seconds"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  // Frictional dodecagons (mu = 0.4663, 25 deg): a peak above the
+  // inter-particle angle's half and below 60 deg; quasi-static shearing.
+  EXPECT_GT(s["phi_peak_deg"].get<double>(), 12.0);
+  EXPECT_LT(s["phi_peak_deg"].get<double>(), 60.0);
+  EXPECT_LT(s["inertial_number_max"].get<double>(), 1e-3);
+  EXPECT_TRUE(s["G0"].is_null());  // strength protocol
+  for (const auto& [set, key] :
+       std::array<std::pair<const char*, const char*>, 3>{
+           {{"--set biaxial.confining_pressure=-5",
+             "biaxial.confining_pressure"},
+            {"--set biaxial.protocol=fast", "biaxial.protocol"},
+            {"--set biaxial.servo_window=0", "biaxial.servo_window"}}}) {
+    const fs::path bad = fresh_dir("dem_biaxial_bad");
+    const CliRun b = rampart("dem biaxial --case " + biaxial_case + " " + set +
+                             " --out " + bad.string());
+    EXPECT_EQ(b.code, 2) << b.out;
+    EXPECT_NE(b.out.find(key), std::string::npos) << b.out;
+    EXPECT_FALSE(fs::exists(bad / "summary.json"));
   }
 }

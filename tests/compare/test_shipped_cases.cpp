@@ -7,36 +7,50 @@
 #include <string>
 
 #include "rampart/compare/case_file.hpp"
+#include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
-#include "rampart/compare/wall_backfill.hpp"
+#include "rampart/compare/voronoi_backfill.hpp"
 
 namespace rampart::compare {
 namespace {
 
 namespace fs = std::filesystem;
 
-TEST(ShippedCases, EveryCaseLoadsAndEveryWallCaseBuildsItsScene) {
-  int wall_cases = 0;
+TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
+  int wall_cases = 0, biaxial_cases = 0;
   for (const auto& entry :
        fs::directory_iterator(fs::path(RAMPART_SOURCE_DIR) / "cases")) {
     if (entry.path().extension() != ".toml") continue;
     SCOPED_TRACE(entry.path().filename().string());
     Case c;
     ASSERT_NO_THROW(c = load_case_file(entry.path(), {}));
-    if (c.get_string("scene.kind") != "wall") continue;
-    ++wall_cases;
-    // The documented quick version keeps every wall case small.
-    c.set("wall.height_particles", std::int64_t{8});
-    c.set("wall.travel", 0.05);
-    dem::WallSceneOptions o;
-    ASSERT_NO_THROW(o = dem_wall_options(c));
-    WallBackfillResult backfill;
-    ASSERT_NO_THROW(backfill = wall_backfill_from_case(c, o));
-    dem::WallScene scene(o, std::move(backfill.backfill));
-    const dem::RunStatus s = scene.build();
-    EXPECT_FALSE(s.failed()) << s.message;
+    const std::string& kind = c.get_string("scene.kind");
+    if (kind == "wall") {
+      ++wall_cases;
+      // The documented quick version keeps every wall case small.
+      c.set("wall.height_particles", std::int64_t{8});
+      c.set("wall.travel", 0.05);
+      dem::WallSceneOptions o;
+      ASSERT_NO_THROW(o = dem_wall_options(c));
+      std::optional<dem::WallBackfill> backfill;
+      ASSERT_NO_THROW(backfill = wall_backfill_from_case(c, o, nullptr));
+      dem::WallScene scene(o, std::move(backfill));
+      const dem::RunStatus s = scene.build();
+      EXPECT_FALSE(s.failed()) << s.message;
+    } else if (kind == "biaxial") {
+      ++biaxial_cases;
+      c.set("biaxial.width_particles", std::int64_t{10});
+      dem::BiaxialSceneOptions o;
+      ASSERT_NO_THROW(o = dem_biaxial_options(c));
+      std::optional<dem::BiaxialBackfill> backfill;
+      ASSERT_NO_THROW(backfill = biaxial_backfill_from_case(c, o, nullptr));
+      dem::BiaxialScene scene(o, std::move(backfill));
+      const dem::RunStatus s = scene.build();
+      EXPECT_FALSE(s.failed()) << s.message;
+    }
   }
   EXPECT_GE(wall_cases, 12);
+  EXPECT_GE(biaxial_cases, 1);
 }
 
 }  // namespace

@@ -50,6 +50,40 @@ TEST(Contacts, RestingPileBaseReactionEqualsItsWeight) {
       base_reaction() / weight);
 }
 
+TEST(Contacts, OneBodysRecordIsItsPartOfTheWholeRecord) {
+  // contacts_of(body) reads only that body's Box2D contacts; it must give
+  // exactly the whole record's pairs with that body (same forces, same
+  // points, bit for bit: the same manifolds summed in the same order), and
+  // reading the whole record twice in a step gives the same record.
+  World world(options_with_gravity(9.81));
+  const DepositionSummary s =
+      deposit(dodecagons(60, 5), small_deposition(5), &world);
+  ASSERT_FALSE(s.status.failed()) << s.status.message;
+  ASSERT_FALSE(world.run(5).failed());
+  const std::vector<PairContact> all = world.contacts().pairs();
+  const std::vector<Vec2> all_points = world.contacts().points();
+  EXPECT_EQ(world.contacts().pairs().size(), all.size());
+  for (BodyId body : {s.base, s.particles.front(), s.particles.back()}) {
+    const ContactRecorder& mine = world.contacts_of(body);
+    std::size_t expected = 0;
+    for (const PairContact& p : all) {
+      if (p.a != body && p.b != body) continue;
+      ++expected;
+      const PairContact* q = mine.find(p.a, p.b);
+      ASSERT_NE(q, nullptr);
+      EXPECT_EQ(q->normal_force, p.normal_force);
+      EXPECT_EQ(q->tangent_force, p.tangent_force);
+      EXPECT_EQ(q->force_on_a.x, p.force_on_a.x);
+      EXPECT_EQ(q->force_on_a.y, p.force_on_a.y);
+      ASSERT_EQ(q->point_count, p.point_count);
+      for (int k = 0; k < p.point_count; ++k)
+        EXPECT_EQ(mine.points()[q->point_begin + k].x,
+                  all_points[p.point_begin + k].x);
+    }
+    EXPECT_EQ(mine.pairs().size(), expected);
+  }
+}
+
 TEST(Contacts, SplitTwelveGonCountsEachNeighbourOnce) {
   // Three flat-bottomed regular 12-gons in a row on a frictionless 10 deg
   // slope, sliding against a stop wall: the middle one presses on the

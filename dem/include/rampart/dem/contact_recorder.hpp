@@ -1,6 +1,5 @@
-// Contact forces per body pair, filled by the World after every step from
-// Box2D's PostSolve reports (methods §3.1).
-//
+// Contact forces per body pair, read by the World from Box2D's contacts
+// after a step (methods §3.1).//
 // Sign convention: for a pair (a, b) with a < b, `normal` is the unit
 // vector from a towards b, `normal_force` >= 0 is the compressive force
 // between them, `tangent_force` is the friction force along
@@ -11,9 +10,9 @@
 // Forces are Box2D's impulses / dt, summed over manifold points and over
 // the fixture pairs of the same two bodies, so a polygon split into
 // several fixtures has one record per neighbour. A contact whose island
-// sleeps is not solved (PostSolve skips it); it is reported with the
-// impulses of its last solve (`held` = true), which for a resting island
-// are its equilibrium forces.
+// sleeps was not solved this step; it is reported with the impulses of
+// its last solve (`held` = true), which for a resting island are its
+// equilibrium forces.
 #pragma once
 
 #include <cstdint>
@@ -75,7 +74,9 @@ class ContactRecorder {
   // Amortised: capacities are kept across steps. Sorting 16-byte
   // (key, index) pairs rather than the records keeps the merge cheap.
   std::vector<Raw> raw_;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;  // (a<<32|b, i)
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;   // (a<<32|b, i)
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_;  // scratch
+  std::vector<std::uint32_t> start_;  // per lower id: its first entry
   std::vector<PairContact> pairs_;
   std::vector<Vec2> points_;
 };

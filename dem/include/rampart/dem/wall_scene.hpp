@@ -44,6 +44,7 @@
 
 #include "rampart/dem/ramps.hpp"
 #include "rampart/dem/run_status.hpp"
+#include "rampart/dem/scene_options.hpp"
 #include "rampart/dem/wall_measurements.hpp"
 #include "rampart/dem/world.hpp"
 #include "rampart/packing/packing.hpp"
@@ -73,28 +74,13 @@ struct WallSceneOptions {
     double travel = 0.25;          // fraction of W; 0.25 passive, 0.002 active
   } wall;
 
-  struct Particles {
-    packing::ShapeFamily shape = packing::ShapeFamily::kDodecagon;
-    double size = 1.0;          // m; bounding-circle diameter
-    double size_max = 1.0;      // m; > size: uniform size range
-    double aspect_ratio = 1.0;  // >= 1
-    int vertices = 12;          // dodecagon / ngon, [3, 64]
-    double density = 2660.0;    // kg/m3, > 0
-    double friction = 0.4663;   // inter-particle during testing, [0, 2]
-  } particles;
-
-  struct Packing {
-    double skin = 0.001;  // m; contact skin (polygon radius), [0, 0.05]
-  } packing;
-
-  struct Dem {
-    double dt = 1.0 / 60.0;              // s; (0, 0.1]
-    int velocity_iterations = 8;         // [1, 1000]
-    int position_iterations = 3;         // [1, 1000]
-    double gravity = 0.1;                // m/s2 during deposition and test, > 0
-    double deposition_friction = 0.1;    // [0, 2]
-    long deposition_max_steps = 200000;  // settle step limit
-  } dem;
+  // Shared with the biaxial scene (scene_options.hpp).
+  using Particles = SceneParticles;
+  using Packing = ScenePacking;
+  using Dem = SceneDem;
+  Particles particles;
+  Packing packing;
+  Dem dem;  // gravity: during deposition and the test
 
   RampOptions ramp;  // friction ramp: 10 changes, 30 steps between
 

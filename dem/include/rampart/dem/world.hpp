@@ -3,8 +3,7 @@
 // queries. Box2D stays behind the pointer to the implementation.
 //
 // Each step: check the state (an injected NaN must never reach Box2D) ->
-// b2World::Step -> complete the contact record with sleeping contacts ->
-// check the state again (non-finite, flung or runaway bodies).
+// b2World::Step -> check the state again (non-finite, flung or runaway bodies).
 #pragma once
 
 #include <cstdint>
@@ -51,6 +50,9 @@ class World {
   // --- settings during a run ----------------------------------------
   // Kinematic or dynamic bodies; wakes the body.
   void set_velocity(BodyId body, Vec2 velocity, double angular_velocity = 0);
+  // A force (N per m thickness) at a world point, for the next step only
+  // (Box2D clears applied forces after every step); wakes the body.
+  void apply_force(BodyId body, Vec2 force, Vec2 point);
   // Local friction of every fixture of one body (e.g. the wall's tan
   // delta_w); its existing contacts re-mix their friction.
   void set_friction(BodyId body, double friction);
@@ -101,9 +103,15 @@ class World {
   std::optional<RayHit> ray_cast(Vec2 from, Vec2 to,
                                  RayTarget target = RayTarget::kAnyBody) const;
 
-  // The last step's contact record (empty when recording is off).
+  // The last step's contact record (empty when recording is off), built
+  // from Box2D's contacts at the first call after a step and kept until
+  // the next step: steps that nobody measures cost nothing extra.
   const ContactRecorder& contacts() const;
-  // Convenience: contacts().total_force(body).
+  // The same record restricted to the pairs `body` is in, built afresh
+  // from that body's contacts only (cheap for a wall among thousands of
+  // particles); valid until the next call.
+  const ContactRecorder& contacts_of(BodyId body) const;
+  // contacts_of(body).total_force(body).
   Vec2 contact_force(BodyId body) const;
   // Box2D contacts touching between two bodies, for tests (friction
   // actually used by the solver, fixture splitting).

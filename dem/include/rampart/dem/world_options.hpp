@@ -37,7 +37,7 @@ struct WorldOptions {
   // reports sub-step impulses a second time (methods §3.1).
   bool continuous_physics = false;
   double skin = 0.001;          // m; polygon/edge radius, [0, 0.05]
-  bool record_contacts = true;  // contact recorder on (off to time it)
+  bool record_contacts = true;  // contacts() on; off: always empty
   BlowUpGuardOptions guard;
 
   bool validate(std::string* why) const;
