@@ -47,6 +47,7 @@ bench: build
 	$(BUILD_DIR)/bench_packing
 	$(BUILD_DIR)/bench_dem
 	$(BUILD_DIR)/bench_dlo
+	$(BUILD_DIR)/bench_biaxial
 
 FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' '*.hpp.in' 2>/dev/null)
 

@@ -10,3 +10,7 @@ set_target_properties(bench_dlo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 add_executable(bench_dem bench_dem.cpp)
 target_link_libraries(bench_dem PRIVATE rampart_dem)
 set_target_properties(bench_dem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(bench_biaxial bench_biaxial.cpp)
+target_link_libraries(bench_biaxial PRIVATE rampart_dem)
+set_target_properties(bench_biaxial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
