@@ -9,6 +9,7 @@ add_library(rampart_compare STATIC
   src/scene_groups.cpp
   src/dem_biaxial_job.cpp
   src/small_strain_fit.cpp
+  src/biaxial_study.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "rampart/compare/biaxial_study.hpp"
 #include "rampart/compare/case_file.hpp"
 #include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
@@ -251,6 +252,17 @@ int main(int argc, char** argv) {
   dem_biaxial->add_option("--out", dem_out, "output folder")->required();
   dem_biaxial->add_flag("--json", dem_json, "print the summary JSON on stdout");
 
+  // rampart dem biaxial-study RUN_DIR... --out DIR [--json]
+  auto* dem_study = dem_cmd->add_subcommand(
+      "biaxial-study",
+      "tables and small-strain fits over finished biaxial runs: study.csv, "
+      "shapes.csv, shapes.md, fits.json");
+  std::vector<std::string> study_runs;
+  dem_study->add_option("runs", study_runs, "run folders (rampart dem biaxial)")
+      ->required();
+  dem_study->add_option("--out", dem_out, "output folder")->required();
+  dem_study->add_flag("--json", dem_json, "print the summary JSON on stdout");
+
   // rampart dlo wall|footing ...
   auto* dlo_cmd = app.add_subcommand(
       "dlo", "limit analysis by discontinuity layout optimisation");
@@ -359,6 +371,13 @@ int main(int argc, char** argv) {
       rc::Case c = rc::load_case_file(dem_case, dem_overrides);
       c.set("scene.kind", std::string("biaxial"));
       report(rc::run_dem_biaxial_job(c, dir), dir, dem_json);
+    });
+  }
+  if (*dem_study) {
+    const fs::path dir = dem_out;
+    return guarded(dir, [&] {
+      const std::vector<fs::path> runs(study_runs.begin(), study_runs.end());
+      report(rc::run_biaxial_study(runs, dir), dir, dem_json);
     });
   }
   if (*wall) {

@@ -423,6 +423,26 @@ bool SmallStrainFitOptions::validate(std::string* why) const {
   return true;
 }
 
+const char* fit_status_name(FitStatus status) {
+  switch (status) {
+    case FitStatus::kConverged:
+      return "converged";
+    case FitStatus::kInvalidOptions:
+      return "invalid-options";
+    case FitStatus::kTooFewPoints:
+      return "too-few-points";
+    case FitStatus::kInvalidRun:
+      return "invalid-run";
+    case FitStatus::kNotIdentifiable:
+      return "not-identifiable";
+    case FitStatus::kIterationLimit:
+      return "iteration-limit";
+    case FitStatus::kNumericalFailure:
+      return "numerical-failure";
+  }
+  return "unknown";
+}
+
 FitResult fit_coordination_law(const std::vector<SmallStrainRun>& runs,
                                const SmallStrainFitOptions& options) {
   FitResult fail;

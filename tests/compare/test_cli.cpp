@@ -326,3 +326,40 @@ TEST(Cli, DemBiaxialRunsTheQuickCaseAndRejectsBadInput) {
     EXPECT_FALSE(fs::exists(bad / "summary.json"));
   }
 }
+
+TEST(Cli, BiaxialStudyTabulatesRunsAndRefusesOtherFolders) {
+  // Two seeds of the quick small-strain case, then the study over them.
+  const std::string small_case =
+      std::string(RAMPART_SOURCE_DIR) + "/cases/biaxial_small_strain.toml";
+  std::string dirs;
+  for (int seed : {1, 2}) {
+    const fs::path d = fresh_dir("study_run" + std::to_string(seed));
+    const CliRun r =
+        rampart("dem biaxial --case " + small_case +
+                " --set biaxial.width_particles=8 --set scene.seed=" +
+                std::to_string(seed) + " --out " + d.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    dirs += " " + d.string();
+  }
+  const fs::path out = fresh_dir("study");
+  const CliRun r = rampart("dem biaxial-study" + dirs + " --out " +
+                           out.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f :
+       {"study.csv", "shapes.csv", "shapes.md", "fits.json", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto s = read_json(out / "summary.json");
+  EXPECT_EQ(s["small_strain_runs"], 2);
+  ASSERT_EQ(s["groups"].size(), 1u);  // the seeds are replicates
+  EXPECT_EQ(s["groups"][0]["runs"], 2);
+  EXPECT_GT(s["groups"][0]["G0"]["mean"].get<double>(), 0.0);
+  EXPECT_EQ(s["fit_eq_6_11"], "too-few-points");
+
+  // A folder that holds no biaxial run: exit 2, named, nothing written.
+  const fs::path bad_out = fresh_dir("study_bad");
+  const CliRun b = rampart("dem biaxial-study" + dirs + " " + out.string() +
+                           " --out " + bad_out.string());
+  EXPECT_EQ(b.code, 2) << b.out;
+  EXPECT_NE(b.out.find(out.string()), std::string::npos) << b.out;
+  EXPECT_FALSE(fs::exists(bad_out / "study.csv"));
+}

@@ -50,6 +50,10 @@ enum class FitStatus {
   kNumericalFailure,  // the model could not be evaluated near the iterate
 };
 
+// Short name for reports: "converged", "invalid-options", "too-few-points",
+// "invalid-run", "not-identifiable", "iteration-limit", "numerical-failure".
+const char* fit_status_name(FitStatus status);
+
 struct FitParameter {
   std::string name;
   double value = 0.0;

@@ -1,0 +1,187 @@
+// The biaxial study helper on synthetic run folders: particle-kind labels
+// from resolved cases, replicate grouping with mean and sample standard
+// deviation, the eq 6.11 fit recovering the parameters the runs were made
+// from, and clear refusals for folders that are not biaxial runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "rampart/compare/biaxial_study.hpp"
+#include "rampart/compare/case_file.hpp"
+#include "rampart/compare/output.hpp"
+
+namespace rampart::compare {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "rampart_study_test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+json biaxial_case(const std::string& shape, double deposition_friction,
+                  double sigma0) {
+  Case c;
+  c.set("scene.kind", std::string("biaxial"));
+  c.set("particles.shape", shape);
+  c.set("dem.deposition_friction", deposition_friction);
+  c.set("biaxial.confining_pressure", sigma0);
+  return c.to_json();
+}
+
+// A summary.json as `rampart dem biaxial` writes it (the fields the study
+// reads).
+void write_run(const fs::path& dir, const json& resolved_case,
+               const std::string& protocol, double phi_peak, double phi_crit,
+               double e0, double mn, double g0) {
+  fs::create_directories(dir);
+  json s = {{"scene", "biaxial"},
+            {"protocol", protocol},
+            {"phi_peak_deg", phi_peak},
+            {"axial_strain_at_peak", 0.02},
+            {"phi_crit_deg", phi_crit},
+            {"critical_state_reached", true},
+            {"void_ratio_initial", e0},
+            {"coordination_initial", mn},
+            {"coordination_crit", mn - 0.5},
+            {"G0", protocol == "small-strain" ? json(g0) : json()},
+            {"particles", 1000},
+            {"seconds", 12.5},
+            {"case", resolved_case}};
+  write_json_atomic(dir / "summary.json", s);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(BiaxialStudy, LabelsParticleKindsFromTheResolvedCase) {
+  EXPECT_EQ(particle_kind_label(biaxial_case("disc", 0.1, 1000)), "disc");
+  Case c;
+  c.set("particles.shape", std::string("dodecagon"));
+  c.set("particles.size_max", 1.5);
+  EXPECT_EQ(particle_kind_label(c.to_json()), "dodecagon poly");
+  c.set("particles.size_max", 1.0);
+  c.set("particles.aspect_ratio", 1.875);
+  EXPECT_EQ(particle_kind_label(c.to_json()), "dodecagon AR 1.88");
+  c = Case();
+  c.set("particles.shape", std::string("ngon"));
+  c.set("particles.vertices", 7);
+  EXPECT_EQ(particle_kind_label(c.to_json()), "7-gon");
+  c.set("particles.shape", std::string("voronoi"));
+  EXPECT_EQ(particle_kind_label(c.to_json()), "voronoi deposited");
+  c.set("packing.method", std::string("in_situ"));
+  EXPECT_EQ(particle_kind_label(c.to_json()), "voronoi in-situ void-free");
+  c.set("packing.chamfer", 0.1);
+  EXPECT_EQ(particle_kind_label(c.to_json()), "voronoi in-situ chamfered");
+}
+
+TEST(BiaxialStudy, GroupsReplicatesAndRecoversTheCoordinationLaw) {
+  // eq 6.11 with alpha = 2e5, M0 = 2.5, m = 1.5, r = 0.5 (the values of the
+  // fit's own tests) at three pressures and four coordination numbers: the
+  // noiseless runs must give the parameters back to 1e-6.
+  const double alpha = 2e5, m0 = 2.5, m = 1.5, r = 0.5;
+  const fs::path root = scratch("synthetic");
+  std::vector<fs::path> dirs;
+  int k = 0;
+  for (double sigma0 : {200.0, 1000.0, 10000.0})
+    for (double mn : {2.9, 3.2, 3.5, 3.9}) {
+      const double g0 = alpha * std::pow(mn - m0, m) * std::pow(sigma0, r);
+      const double e0 = 0.3 - 0.05 * (mn - 2.9);
+      dirs.push_back(root / ("ss" + std::to_string(k++)));
+      write_run(dirs.back(), biaxial_case("dodecagon", 0.1 * mn, sigma0),
+                "small-strain", 1.0, 0.5, e0, mn, g0);
+    }
+  // Two strength replicates of one setting (seeds differ only).
+  for (double phi : {30.0, 32.0}) {
+    dirs.push_back(root / ("st" + std::to_string(k++)));
+    write_run(dirs.back(), biaxial_case("disc", 0.1, 1000), "strength", phi,
+              phi - 8.0, 0.2, 3.4, 0.0);
+  }
+  const fs::path out = root / "study";
+  const json summary = run_biaxial_study(dirs, out);
+  EXPECT_EQ(summary["runs"], 14);
+  EXPECT_EQ(summary["small_strain_runs"], 12);
+  EXPECT_EQ(summary["fit_eq_6_11"], "converged");
+
+  // study.csv: a header and one line per run; G0 empty for strength runs.
+  const std::string csv = slurp(out / "study.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 15);
+  EXPECT_EQ(csv.rfind("run,kind,protocol,", 0), 0u);
+
+  // The strength pair is one group: mean 31, sample sd sqrt(2).
+  bool found = false;
+  for (const json& g : summary["groups"])
+    if (g["kind"] == "disc") {
+      found = true;
+      EXPECT_EQ(g["runs"], 2);
+      EXPECT_NEAR(g["phi_peak_deg"]["mean"].get<double>(), 31.0, 1e-12);
+      EXPECT_NEAR(g["phi_peak_deg"]["sd"].get<double>(), std::sqrt(2.0), 1e-12);
+      EXPECT_TRUE(g["G0"]["mean"].is_null());
+    }
+  EXPECT_TRUE(found);
+  EXPECT_NE(slurp(out / "shapes.md").find("| disc | strength |"),
+            std::string::npos);
+
+  std::ifstream in(out / "fits.json");
+  const json fits = json::parse(in);
+  const json& p = fits["all"]["eq_6_11"]["parameters"];
+  EXPECT_NEAR(p["alpha"]["value"].get<double>() / alpha, 1.0, 1e-6);
+  EXPECT_NEAR(p["M0"]["value"].get<double>(), m0, 1e-6);
+  EXPECT_NEAR(p["m"]["value"].get<double>(), m, 1e-6);
+  EXPECT_NEAR(p["r"]["value"].get<double>(), r, 1e-6);
+  // Every small-strain run is one kind here, so the kind's fit is the same.
+  EXPECT_EQ(fits["by_kind"]["dodecagon"]["eq_6_11"]["status"], "converged");
+  // eq 6.12 was not what made the data; it is fitted or refused, never
+  // thrown, and says which.
+  EXPECT_TRUE(fits["all"]["eq_6_12"].contains("status"));
+}
+
+TEST(BiaxialStudy, TooFewSmallStrainRunsIsRecordedNotThrown) {
+  const fs::path root = scratch("few");
+  const fs::path a = root / "a", b = root / "b";
+  write_run(a, biaxial_case("disc", 0.1, 1000), "small-strain", 1, 1, 0.2, 3.3,
+            1e6);
+  write_run(b, biaxial_case("disc", 0.1, 1000), "small-strain", 1, 1, 0.21, 3.2,
+            9e5);
+  const json summary = run_biaxial_study({a, b}, root / "study");
+  EXPECT_EQ(summary["fit_eq_6_11"], "too-few-points");
+  EXPECT_EQ(summary["fit_eq_6_12"], "too-few-points");
+}
+
+TEST(BiaxialStudy, RefusesFoldersThatAreNotFinishedBiaxialRuns) {
+  const fs::path root = scratch("bad");
+  const fs::path empty = root / "empty";
+  fs::create_directories(empty);
+  EXPECT_THROW(read_biaxial_run(empty), InputError);
+  const fs::path wall = root / "wall";
+  fs::create_directories(wall);
+  write_json_atomic(wall / "summary.json", {{"scene", "wall"}});
+  try {
+    read_biaxial_run(wall);
+    FAIL() << "a wall run was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"scene\" must be \"biaxial\""),
+              std::string::npos);
+  }
+  const fs::path broken = root / "broken";
+  write_run(broken, biaxial_case("disc", 0.1, 1000), "small-strain", 1, 1, 0.2,
+            3.3, -5.0);  // G0 must be > 0
+  EXPECT_THROW(read_biaxial_run(broken), InputError);
+  EXPECT_THROW(run_biaxial_study({}, root / "none"), InputError);
+  // Nothing is written when a run is refused.
+  EXPECT_THROW(run_biaxial_study({empty}, root / "out"), InputError);
+  EXPECT_FALSE(fs::exists(root / "out" / "study.csv"));
+}
+
+}  // namespace
+}  // namespace rampart::compare
