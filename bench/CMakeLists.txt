@@ -14,3 +14,7 @@ set_target_properties(bench_dem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 add_executable(bench_biaxial bench_biaxial.cpp)
 target_link_libraries(bench_biaxial PRIVATE rampart_dem)
 set_target_properties(bench_biaxial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(bench_blocks bench_blocks.cpp)
+target_link_libraries(bench_blocks PRIVATE rampart_dlo)
+set_target_properties(bench_blocks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

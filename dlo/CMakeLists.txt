@@ -19,6 +19,8 @@ add_library(rampart_dlo STATIC
   src/layout.cpp
   src/dlo_solver.cpp
   src/mechanism.cpp
+  src/blocks.cpp
+  src/block_wall.cpp
 )
 target_include_directories(rampart_dlo PUBLIC include PRIVATE src ${CHOLMOD_INCLUDE_DIR} ${GLPK_INCLUDE_DIR})
 target_link_libraries(rampart_dlo

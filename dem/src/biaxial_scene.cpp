@@ -30,19 +30,6 @@ double mean_diameter(const packing::ParticleList& list) {
   return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
 }
 
-double mean_equivalent_diameter(const packing::ParticleList& list) {
-  double sum = 0.0;
-  for (const auto& p : list)
-    sum += std::sqrt(4.0 * p.shape.area() / std::numbers::pi);
-  return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
-}
-
-double mean_area(const packing::ParticleList& list) {
-  double sum = 0.0;
-  for (const auto& p : list) sum += p.shape.area();
-  return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
-}
-
 template <typename T>
 bool field_error(std::string* why, const char* name, T value,
                  const char* rule) {
@@ -204,7 +191,7 @@ RunStatus BiaxialScene::build() {
     particles_ = backfill_->particles;
     if (particles_.empty())
       return fail(Termination::kInvalidInput, "backfill: no particles");
-    d_ = mean_equivalent_diameter(particles_);
+    d_ = packing::mean_equivalent_diameter(particles_);
     if (backfill_->in_situ) {
       Wc_ = backfill_->domain.width();
       const Vec2 corner{backfill_->domain.x0, backfill_->domain.y0};
@@ -218,7 +205,8 @@ RunStatus BiaxialScene::build() {
     d_ = mean_diameter(sample);
     Wc_ = options_.biaxial.width_particles * d_;
     particles_ = packing::make_particles(
-        biaxial_deposit_count(options_, d_, mean_area(sample)),
+        biaxial_deposit_count(options_, d_,
+                              packing::mean_particle_area(sample)),
         options_.shape_options());
     d_ = mean_diameter(particles_);
   }

@@ -20,19 +20,6 @@ double mean_diameter(const packing::ParticleList& list) {
   return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
 }
 
-double mean_equivalent_diameter(const packing::ParticleList& list) {
-  double sum = 0.0;
-  for (const auto& p : list)
-    sum += std::sqrt(4.0 * p.shape.area() / std::numbers::pi);
-  return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
-}
-
-double mean_area(const packing::ParticleList& list) {
-  double sum = 0.0;
-  for (const auto& p : list) sum += p.shape.area();
-  return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
-}
-
 template <typename T>
 bool field_error(std::string* why, const char* name, T value,
                  const char* rule) {
@@ -207,10 +194,11 @@ RunStatus WallScene::build() {
     d_ = mean_diameter(sample);
     H_target_ = options_.wall.height_particles * d_;
     W_ = options_.wall.width_ratio * H_target_;
-    const int count = wall_deposit_count(options_, d_, mean_area(sample));
+    const int count =
+        wall_deposit_count(options_, d_, packing::mean_particle_area(sample));
     particles_ = packing::make_particles(count, options_.shape_options());
   }
-  d_ = backfill_ ? mean_equivalent_diameter(particles_)
+  d_ = backfill_ ? packing::mean_equivalent_diameter(particles_)
                  : mean_diameter(particles_);
   int max_id = -1;
   for (const auto& p : particles_) {

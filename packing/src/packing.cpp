@@ -1,6 +1,7 @@
 #include "rampart/packing/packing.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace rampart::packing {
 
@@ -42,6 +43,19 @@ ParticleList particles_from_cells(const Packing& packing) {
     out.push_back(std::move(p));
   }
   return out;
+}
+
+double mean_equivalent_diameter(const ParticleList& particles) {
+  double sum = 0.0;
+  for (const Particle& p : particles)
+    sum += std::sqrt(4.0 * p.shape.area() / std::numbers::pi);
+  return particles.empty() ? 0.0 : sum / static_cast<double>(particles.size());
+}
+
+double mean_particle_area(const ParticleList& particles) {
+  double sum = 0.0;
+  for (const Particle& p : particles) sum += p.shape.area();
+  return particles.empty() ? 0.0 : sum / static_cast<double>(particles.size());
 }
 
 }  // namespace rampart::packing

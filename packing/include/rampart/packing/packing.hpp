@@ -65,4 +65,10 @@ using ParticleList = std::vector<Particle>;
 // The cells of a packing as particles (ids = cell indices).
 ParticleList particles_from_cells(const Packing& packing);
 
+// Mean over the particles of the equivalent diameter sqrt(4 A / pi), the
+// size of an irregular particle (methods §1); 0 for an empty list.
+double mean_equivalent_diameter(const ParticleList& particles);
+// Mean particle area, m2; 0 for an empty list.
+double mean_particle_area(const ParticleList& particles);
+
 }  // namespace rampart::packing
