@@ -10,6 +10,7 @@ add_library(rampart_compare STATIC
   src/dem_biaxial_job.cpp
   src/small_strain_fit.cpp
   src/biaxial_study.cpp
+  src/dlo_blocks_job.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

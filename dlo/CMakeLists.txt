@@ -21,6 +21,7 @@ add_library(rampart_dlo STATIC
   src/mechanism.cpp
   src/blocks.cpp
   src/block_wall.cpp
+  src/block_mechanism.cpp
 )
 target_include_directories(rampart_dlo PUBLIC include PRIVATE src ${CHOLMOD_INCLUDE_DIR} ${GLPK_INCLUDE_DIR})
 target_link_libraries(rampart_dlo

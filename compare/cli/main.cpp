@@ -10,6 +10,7 @@
 #include "rampart/compare/case_file.hpp"
 #include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
+#include "rampart/compare/dlo_blocks_job.hpp"
 #include "rampart/compare/dlo_job.hpp"
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/pack_job.hpp"
@@ -55,9 +56,10 @@ nlohmann::json run_scene(const rc::Case& c, const fs::path& dir) {
   if (kind == "dlo-wall") return rc::run_dlo_wall_job(c, dir);
   if (kind == "wall") return rc::run_dem_wall_job(c, dir);
   if (kind == "biaxial") return rc::run_dem_biaxial_job(c, dir);
+  if (kind == "dlo-blocks") return rc::run_dlo_blocks_job(c, dir);
   throw rc::InputError("scene.kind = \"" + kind +
                            "\": this scene is not available yet (available: "
-                           "pack, dlo-wall, wall, biaxial)",
+                           "pack, dlo-wall, dlo-blocks, wall, biaxial)",
                        "scene.kind");
 }
 
@@ -158,6 +160,46 @@ rc::Case dlo_wall_case(const DloWallArgs& a) {
   c.set("dlo.nodes", a.nodes);
   c.set("dlo.solver", a.solver);
   c.set("dlo.adaptive", !a.full);
+  c.validate();
+  return c;
+}
+
+struct DloBlocksArgs {
+  std::string packing, condition = "A", mode = "passive", solver = "ipm";
+  double wall_friction = 0.0, mu = 0.4663, base_friction = -1.0;
+  double cohesion = 0.0, density = 2660.0, raise = 0.0, surcharge = 0.0;
+};
+
+const std::map<std::string, std::string>& blocks_option_of_key() {
+  static const std::map<std::string, std::string> m = {
+      {"blocks.packing", "--packing"},
+      {"wall.friction", "--wall-friction"},
+      {"particles.friction", "--mu"},
+      {"blocks.base_friction", "--base-friction"},
+      {"blocks.cohesion", "--cohesion"},
+      {"particles.density", "--density"},
+      {"dlo.raise", "--raise"},
+      {"blocks.surcharge", "--surcharge"},
+      {"wall.condition", "--condition"},
+      {"wall.mode", "--mode"},
+      {"dlo.solver", "--solver"}};
+  return m;
+}
+
+rc::Case dlo_blocks_case(const DloBlocksArgs& a) {
+  rc::Case c;
+  c.set("scene.kind", std::string("dlo-blocks"));
+  c.set("blocks.packing", a.packing);
+  c.set("wall.friction", a.wall_friction);
+  c.set("particles.friction", a.mu);
+  c.set("blocks.base_friction", a.base_friction);
+  c.set("blocks.cohesion", a.cohesion);
+  c.set("particles.density", a.density);
+  c.set("dlo.raise", a.raise);
+  c.set("blocks.surcharge", a.surcharge);
+  c.set("wall.condition", a.condition);
+  c.set("wall.mode", a.mode);
+  c.set("dlo.solver", a.solver);
   c.validate();
   return c;
 }
@@ -302,6 +344,38 @@ int main(int argc, char** argv) {
   wall->add_option("--out", dlo_out, "output folder")->required();
   wall->add_flag("--json", dlo_json, "print the summary JSON on stdout");
 
+  // rampart dlo blocks --packing P ... --out DIR [--json]
+  auto* blocks = dlo_cmd->add_subcommand(
+      "blocks",
+      "rigid-block limit analysis of a wall on an in-situ packing: K, "
+      "mechanism");
+  DloBlocksArgs ba;
+  blocks
+      ->add_option("--packing", ba.packing,
+                   "packing.json of a tessellation (rampart pack, or the "
+                   "packing.json of a block run)")
+      ->required();
+  blocks->add_option("--wall-friction", ba.wall_friction,
+                     "tan(delta_w) of the wall interface (default 0)");
+  blocks->add_option("--mu", ba.mu,
+                     "block interface friction coefficient (default 0.4663)");
+  blocks->add_option("--base-friction", ba.base_friction,
+                     "base and condition B edge friction (default: --mu)");
+  blocks->add_option("--cohesion", ba.cohesion,
+                     "block interface cohesion, Pa (default 0)");
+  blocks->add_option("--density", ba.density,
+                     "block density, kg/m3 (default 2660)");
+  blocks->add_option("--raise", ba.raise,
+                     "condition B wall base above the base, m (default 5 "
+                     "mean cell sizes)");
+  blocks->add_option("--surcharge", ba.surcharge,
+                     "load on the top edges, Pa (default 0)");
+  blocks->add_option("--condition", ba.condition, "A or B")->required();
+  blocks->add_option("--mode", ba.mode, "passive (default) or active");
+  blocks->add_option("--solver", ba.solver, "ipm, glpk or ipopt (default ipm)");
+  blocks->add_option("--out", dlo_out, "output folder")->required();
+  blocks->add_flag("--json", dlo_json, "print the summary JSON on stdout");
+
   auto* footing = dlo_cmd->add_subcommand(
       "footing", "strip footing bearing capacity (validation)");
   rampart::dlo::FootingOptions fo;
@@ -387,6 +461,16 @@ int main(int argc, char** argv) {
         report(rc::run_dlo_wall_job(dlo_wall_case(wa), dir), dir, dlo_json);
       } catch (const rc::InputError& e) {
         throw with_option_name(e, dlo_option_of_key());
+      }
+    });
+  }
+  if (*blocks) {
+    const fs::path dir = dlo_out;
+    return guarded(dir, [&] {
+      try {
+        report(rc::run_dlo_blocks_job(dlo_blocks_case(ba), dir), dir, dlo_json);
+      } catch (const rc::InputError& e) {
+        throw with_option_name(e, blocks_option_of_key());
       }
     });
   }

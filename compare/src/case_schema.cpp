@@ -121,6 +121,11 @@ std::vector<FieldSpec> build_schema() {
     real("dlo.raise", 0.0, at_least(0), "m; condition B wall base above the base, 0: 5 x particles.size"),
     real("dlo.surcharge", 0.0, at_least(0), "Pa; uniform load on the backfill surface"),
 
+    text("blocks.packing", "", any(), "path of a packing.json (cells and contacts); empty: the case's own in-situ wall packing"),
+    real("blocks.cohesion", 0.0, at_least(0), "Pa; cohesion of the block interfaces"),
+    real("blocks.base_friction", -1.0, below(10), "-; friction coefficient of the base and the condition B edge, < 0: particles.friction"),
+    real("blocks.surcharge", 0.0, at_least(0), "Pa; load on the blocks' top edges"),
+
     text("compare.phi_source", "biaxial", one_of({"biaxial", "value"}), "where the friction angle for theory comes from"),
     real("compare.phi", 30.0, range(open(0), open(90)), "deg; used when phi_source = \"value\""),
     integer("compare.seeds", 1, at_least(1), "-; independent DEM backfills"),

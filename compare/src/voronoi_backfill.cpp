@@ -5,6 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include "rampart/compare/dem_wall_job.hpp"
+#include "rampart/compare/output.hpp"
 #include "rampart/compare/pack_job.hpp"
 
 namespace rampart::compare {
@@ -50,6 +52,7 @@ std::optional<VoronoiBackfill> voronoi_backfill_from_case(
   out.in_situ = in_situ(c);
   out.domain = made.packing.domain;
   out.particles = packing::particles_from_cells(made.packing);
+  out.packing = std::move(made.packing);
   out.summary = made.summary;
   out.summary.erase("scene");
   out.summary.erase("rampart_version");
@@ -59,14 +62,37 @@ std::optional<VoronoiBackfill> voronoi_backfill_from_case(
   return out;
 }
 
-std::optional<dem::WallBackfill> wall_backfill_from_case(
-    const Case& c, const dem::WallSceneOptions& o, nlohmann::json* summary) {
+namespace {
+
+VoronoiSizing wall_sizing(const Case& c, const dem::WallSceneOptions& o) {
   const double d = c.get_double("particles.size");
   VoronoiSizing sizing;
   sizing.in_situ_domain = dem::wall_in_situ_domain(o, d);
   sizing.deposit_count = dem::wall_deposit_count(o, d, cell_area(c));
   sizing.strip_width = o.wall.width_ratio * o.wall.height_particles * d;
-  std::optional<VoronoiBackfill> v = voronoi_backfill_from_case(c, sizing);
+  return sizing;
+}
+
+}  // namespace
+
+VoronoiBackfill wall_in_situ_packing_from_case(const Case& c) {
+  if (c.get_string("particles.shape") != "voronoi")
+    throw InputError("particles.shape = \"" + c.get_string("particles.shape") +
+                         "\": a block analysis needs \"voronoi\" cells "
+                         "placed in situ (or blocks.packing)",
+                     "particles.shape");
+  if (!in_situ(c))
+    throw InputError("packing.method = \"" + c.get_string("packing.method") +
+                         "\": a block analysis needs \"in_situ\" (deposited "
+                         "particles have no shared edges)",
+                     "packing.method");
+  return *voronoi_backfill_from_case(c, wall_sizing(c, dem_wall_options(c)));
+}
+
+std::optional<dem::WallBackfill> wall_backfill_from_case(
+    const Case& c, const dem::WallSceneOptions& o, nlohmann::json* summary) {
+  std::optional<VoronoiBackfill> v =
+      voronoi_backfill_from_case(c, wall_sizing(c, o));
   if (!v) return std::nullopt;
   if (summary) *summary = v->summary;
   if (!v->in_situ) return dem::WallBackfill::deposited(std::move(v->particles));

@@ -259,6 +259,7 @@ BlockResult solve_blocks(const BlockProblem& p,
     const Vec2 driven = l.driven_row >= 0
                             ? (-sol.y[l.driven_row]) * p.driven_direction
                             : Vec2{0, 0};
+    r.driven_velocity = driven;
     auto velocity = [&](int body, Vec2 x) -> Vec2 {
       if (body == kGroundBody) return {0, 0};
       if (body == kDrivenBody) return driven;

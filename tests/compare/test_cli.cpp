@@ -152,7 +152,7 @@ TEST(Cli, RunRejectsBadCasesWithExitTwo) {
   }
   const CliRun unknown =
       rampart("run " + std::string(RAMPART_SOURCE_DIR) +
-              "/cases/demo.toml --set scene.kind=dlo-blocks --out " +
+              "/cases/demo.toml --set scene.kind=compare --out " +
               (dir / "w").string());
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("scene.kind"), std::string::npos);
@@ -362,4 +362,66 @@ TEST(Cli, BiaxialStudyTabulatesRunsAndRefusesOtherFolders) {
   EXPECT_EQ(b.code, 2) << b.out;
   EXPECT_NE(b.out.find(out.string()), std::string::npos) << b.out;
   EXPECT_FALSE(fs::exists(bad_out / "study.csv"));
+}
+
+TEST(Cli, DloBlocksAnalysesAPackingAndRejectsBadInput) {
+  // A tessellation from `rampart pack` feeds the block analysis directly.
+  const fs::path pk = fresh_dir("blocks_pack");
+  ASSERT_EQ(rampart("pack --domain 24 6 --seeds halton --count 180 --out " +
+                    pk.string())
+                .code,
+            0);
+  const fs::path d = fresh_dir("blocks");
+  const CliRun r = rampart(
+      "dlo blocks --packing " + (pk / "packing.json").string() +
+      " --condition A --wall-friction 0.2 --out " + d.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"summary.json", "mechanism.json", "mechanism.svg",
+                        "packing.json", "case.resolved.toml"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  const auto s = read_json(d / "summary.json");
+  for (const char* k : {"K", "lambda", "blocks", "interfaces", "contacts",
+                        "solver", "lp_iterations", "seconds", "termination"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(s["blocks"], 180);
+  EXPECT_EQ(s["termination"], "optimal");
+  // Passive earth pressure of frictional blocks: above Rankine for the
+  // interface angle (25 deg: 2.46) since the blocks interlock and dilate.
+  EXPECT_GT(s["K"].get<double>(), 2.46);
+  const auto m = read_json(d / "mechanism.json");
+  EXPECT_EQ(m["blocks"].size(), 180u);
+  EXPECT_NEAR(m["driven_velocity"][0].get<double>(), 1.0, 1e-6);
+
+  // The same packing as active: a smaller force than the passive one.
+  const fs::path a = fresh_dir("blocks_active");
+  ASSERT_EQ(rampart("dlo blocks --packing " + (pk / "packing.json").string() +
+                    " --condition A --mode active --out " + a.string())
+                .code,
+            0);
+  EXPECT_LT(read_json(a / "summary.json")["K"].get<double>(),
+            s["K"].get<double>());
+
+  // A case file with the wall's own in-situ packing.
+  const fs::path c = fresh_dir("blocks_case");
+  const CliRun rc =
+      rampart("run " + std::string(RAMPART_SOURCE_DIR) +
+              "/cases/blocks_chamfered_300.toml --out " + c.string());
+  ASSERT_EQ(rc.code, 0) << rc.out;
+  EXPECT_EQ(read_json(c / "summary.json")["chamfer"], 0.1);
+
+  for (const auto& [args, option] :
+       std::array<std::pair<std::string, const char*>, 3>{
+           {{"--packing /nonexistent/packing.json --condition A", "--packing"},
+            {"--packing " + (pk / "packing.json").string() +
+                 " --condition A "
+                 "--mu -1",
+             "--mu"},
+            {"--packing " + (pk / "packing.json").string() + " --condition C",
+             "--condition"}}}) {
+    const fs::path bad = fresh_dir("blocks_bad");
+    const CliRun b = rampart("dlo blocks " + args + " --out " + bad.string());
+    EXPECT_EQ(b.code, 2) << b.out;
+    EXPECT_NE(b.out.find(option), std::string::npos) << b.out;
+    EXPECT_FALSE(fs::exists(bad / "summary.json"));
+  }
 }

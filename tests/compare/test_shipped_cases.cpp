@@ -9,6 +9,7 @@
 #include "rampart/compare/case_file.hpp"
 #include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
+#include "rampart/compare/dlo_blocks_job.hpp"
 #include "rampart/compare/voronoi_backfill.hpp"
 
 namespace rampart::compare {
@@ -17,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
-  int wall_cases = 0, biaxial_cases = 0;
+  int wall_cases = 0, biaxial_cases = 0, block_cases = 0;
   for (const auto& entry :
        fs::directory_iterator(fs::path(RAMPART_SOURCE_DIR) / "cases")) {
     if (entry.path().extension() != ".toml") continue;
@@ -47,10 +48,24 @@ TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
       dem::BiaxialScene scene(o, std::move(backfill));
       const dem::RunStatus s = scene.build();
       EXPECT_FALSE(s.failed()) << s.message;
+    } else if (kind == "dlo-blocks") {
+      ++block_cases;
+      // The problem is built (packing, interfaces, wall); the small ones
+      // are solved by the CLI test.
+      VoronoiBackfill b;
+      ASSERT_NO_THROW(b = wall_in_situ_packing_from_case(c));
+      dlo::BlockWallGeometry g;
+      dlo::BlockProblem p;
+      ASSERT_NO_THROW(
+          p = dlo::block_wall_problem(b.packing, block_wall_options(c), &g));
+      std::string why;
+      EXPECT_TRUE(p.validate(&why)) << why;
+      EXPECT_GT(g.wall_contacts, 0);
     }
   }
   EXPECT_GE(wall_cases, 12);
   EXPECT_GE(biaxial_cases, 1);
+  EXPECT_EQ(block_cases, 6);  // three packings, two sizes
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ namespace rampart::compare {
 inline constexpr double kDemMinEdge = 0.003;  // m
 
 struct VoronoiBackfill {
+  packing::Packing packing;  // cells and contacts (as shrunk and chamfered)
   packing::ParticleList particles;
   bool in_situ = false;
   packing::Rect domain;    // in situ: the packing's domain
@@ -47,6 +48,11 @@ struct VoronoiSizing {
 // "voronoi"; throws InputError naming the key.
 std::optional<VoronoiBackfill> voronoi_backfill_from_case(
     const Case& c, const VoronoiSizing& sizing);
+
+// The in-situ packing the wall scene of the case places (the very cells
+// the DEM wall starts from); throws InputError unless particles.shape =
+// "voronoi" and packing.method = "in_situ".
+VoronoiBackfill wall_in_situ_packing_from_case(const Case& c);
 
 // The same sized for the wall and for the biaxial scene.
 std::optional<dem::WallBackfill> wall_backfill_from_case(

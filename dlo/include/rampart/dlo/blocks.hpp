@@ -98,6 +98,7 @@ struct BlockResult {
   std::string message;
   double lambda = 0.0;
   std::vector<BlockMotion> motion;          // per block (the dual)
+  Vec2 driven_velocity;                     // of the driven body
   std::vector<InterfaceResult> interfaces;  // per interface
   int lp_rows = 0;
   int lp_columns = 0;
