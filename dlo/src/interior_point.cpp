@@ -29,7 +29,9 @@
 //      couples primal and dual through tau); every direction is refined
 //      against the full Newton system;
 //   7. unscale, check the answer on the original data, report. Optimal needs
-//      the tolerance met on both the scaled and the original data.
+//      the tolerance met on both the scaled and the original data (on the
+//      original data the primal residual is relative to 1 + max(||b||,
+//      || |A| |x| ||), the size of the terms the rows sum).
 //
 // Free columns get a primal regularisation rho (weight 1/rho in A D A^T,
 // rho = 0.01 mu clamped to [1e-12, 1e-8]) instead of being split into
@@ -249,14 +251,22 @@ Residuals model_residuals(const LpModel& model, const Csc& a,
                           const std::vector<double>& y,
                           const std::vector<double>& z) {
   Residuals r;
-  std::vector<double> ax, aty;
+  std::vector<double> ax, aty, abs_x(x.size()), terms;
   a.times(x, &ax);
   a.transpose_times(y, &aty);
+  // The primal residual is relative to the size of the terms each row
+  // sums as well as to b: in a statically indeterminate block assembly
+  // the forces in a row can be thousands of times its load, and a
+  // residual at rounding level of those forces is as good as it gets.
+  for (std::size_t j = 0; j < x.size(); ++j) abs_x[j] = std::abs(x[j]);
+  Csc abs_a = a;
+  for (double& v : abs_a.val) v = std::abs(v);
+  abs_a.times(abs_x, &terms);
   for (int i = 0; i < a.rows; ++i)
     r.primal = std::max(r.primal, std::abs(ax[i] - model.rhs[i]));
   for (int j = 0; j < a.cols; ++j)
     r.dual = std::max(r.dual, std::abs(aty[j] + z[j] - model.cost[j]));
-  r.primal /= 1.0 + inf_norm(model.rhs);
+  r.primal /= 1.0 + std::max(inf_norm(model.rhs), inf_norm(terms));
   r.dual /= 1.0 + inf_norm(model.cost);
   r.objective = dot(model.cost, x);
   r.gap =
@@ -728,11 +738,14 @@ LpSolution HomogeneousIpm::run() {
     }
     if (iteration - best_iteration >= 20 && mu_ < 1e-2 * tol) {
       out.termination = LpTermination::kNumericalFailure;
+      unscale(&out.x, &out.y, &out.z, tau_);
+      const Residuals r = model_residuals(model_, model_a, out.x, out.y, out.z);
       out.message = "ipm: no progress for 20 iterations at iteration " +
                     std::to_string(iteration) +
                     format("; primal %.2e dual %.2e gap %.2e mu %.1e", pres,
-                           dres, gap, mu_);
-      unscale(&out.x, &out.y, &out.z, tau_);
+                           dres, gap, mu_) +
+                    format(" (on the model: primal %.2e dual %.2e gap %.2e)",
+                           r.primal, r.dual, r.gap);
       out.objective = dot(model_.cost, out.x);
       return out;
     }
