@@ -11,6 +11,8 @@ add_library(rampart_compare STATIC
   src/small_strain_fit.cpp
   src/biaxial_study.cpp
   src/dlo_blocks_job.cpp
+  src/earth_pressure.cpp
+  src/characteristics.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

@@ -29,6 +29,7 @@ rampart_test(test_compare compare
   compare/test_shipped_cases.cpp
   compare/test_small_strain_fit.cpp
   compare/test_biaxial_study.cpp
+  compare/test_earth_pressure.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"

@@ -8,10 +8,12 @@
 
 #include "rampart/compare/biaxial_study.hpp"
 #include "rampart/compare/case_file.hpp"
+#include "rampart/compare/characteristics.hpp"
 #include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
 #include "rampart/compare/dlo_blocks_job.hpp"
 #include "rampart/compare/dlo_job.hpp"
+#include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/pack_job.hpp"
 #include "rampart/version.hpp"
@@ -305,6 +307,27 @@ int main(int argc, char** argv) {
   dem_study->add_option("--out", dem_out, "output folder")->required();
   dem_study->add_flag("--json", dem_json, "print the summary JSON on stdout");
 
+  // rampart theory --phi DEG --delta DEG [--json]
+  auto* theory = app.add_subcommand(
+      "theory",
+      "earth pressure coefficients (normal components) of a vertical wall "
+      "with a horizontal backfill: Rankine, Coulomb, Powrie, Sokolovskii");
+  double theory_phi = 30.0, theory_delta = 0.0;
+  rc::CharacteristicsOptions theory_net;
+  bool theory_json = false;
+  theory
+      ->add_option("--phi", theory_phi, "soil friction angle, deg, in (0, 90)")
+      ->required();
+  theory
+      ->add_option("--delta", theory_delta,
+                   "wall friction angle, deg, in [0, phi]")
+      ->required();
+  theory->add_option("--surface-points", theory_net.surface_points,
+                     "characteristics from the surface (default 200)");
+  theory->add_option("--fan-lines", theory_net.fan_lines,
+                     "characteristics in the wall-top fan (default 100)");
+  theory->add_flag("--json", theory_json, "print JSON instead of a table");
+
   // rampart dlo wall|footing ...
   auto* dlo_cmd = app.add_subcommand(
       "dlo", "limit analysis by discontinuity layout optimisation");
@@ -429,6 +452,55 @@ int main(int argc, char** argv) {
       } catch (const rc::InputError& e) {
         throw with_option_name(e, pack_option_of_key());
       }
+    });
+  }
+  if (*theory) {
+    return guarded(std::nullopt, [&] {
+      std::string why;
+      if (!rc::valid_friction_angles(theory_phi, theory_delta, &why))
+        throw rc::InputError((why[0] == 'p' ? "--phi: " : "--delta: ") + why);
+      if (!theory_net.validate(&why))
+        throw rc::InputError(why[0] == 's' ? "--surface-points: " + why
+                                           : "--fan-lines: " + why);
+      const rc::EarthPressure r = rc::rankine(theory_phi);
+      const rc::EarthPressure c = rc::coulomb(theory_phi, theory_delta);
+      const rc::EarthPressure p = rc::powrie(theory_phi, theory_delta);
+      const auto kp = rc::characteristics_convergence(theory_phi, theory_delta,
+                                                      true, theory_net);
+      const auto ka = rc::characteristics_convergence(theory_phi, theory_delta,
+                                                      false, theory_net);
+      if (!kp.coarse.ok || !ka.coarse.ok)
+        throw rc::SolveError(kp.coarse.ok ? ka.coarse.message
+                                          : kp.coarse.message);
+      nlohmann::json out = {
+          {"phi", theory_phi},
+          {"delta", theory_delta},
+          {"component", "normal"},
+          {"rankine", {{"Kp", r.Kp}, {"Ka", r.Ka}}},
+          {"coulomb", {{"Kp", c.Kp}, {"Ka", c.Ka}}},
+          {"powrie", {{"Kp", p.Kp}, {"Ka", p.Ka}}},
+          {"sokolovskii",
+           {{"Kp", kp.coarse.K},
+            {"Ka", ka.coarse.K},
+            {"surface_points", theory_net.surface_points},
+            {"fan_lines", theory_net.fan_lines},
+            {"Kp_change_on_refinement", kp.relative_change},
+            {"Ka_change_on_refinement", ka.relative_change}}}};
+      if (theory_json) {
+        std::cout << out.dump(2) << "\n";
+        return;
+      }
+      std::printf("phi = %g deg, delta = %g deg (normal components)\n",
+                  theory_phi, theory_delta);
+      std::printf("%-12s %10s %10s\n", "", "Kp", "Ka");
+      for (const char* k : {"rankine", "coulomb", "powrie", "sokolovskii"})
+        std::printf("%-12s %10.5f %10.5f\n", k, out[k]["Kp"].get<double>(),
+                    out[k]["Ka"].get<double>());
+      std::printf(
+          "sokolovskii net %d x %d; doubling it changes Kp by %.1e, Ka by "
+          "%.1e (relative)\n",
+          theory_net.surface_points, theory_net.fan_lines, kp.relative_change,
+          ka.relative_change);
     });
   }
   if (*dem_wall) {

@@ -425,3 +425,30 @@ TEST(Cli, DloBlocksAnalysesAPackingAndRejectsBadInput) {
     EXPECT_FALSE(fs::exists(bad / "summary.json"));
   }
 }
+
+TEST(Cli, TheoryPrintsEveryCoefficientAndRejectsDeltaAbovePhi) {
+  const CliRun r = rampart("theory --phi 30 --delta 20 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"rankine", "coulomb", "powrie", "sokolovskii"}) {
+    ASSERT_TRUE(j.contains(k)) << k;
+    EXPECT_GT(j[k]["Kp"].get<double>(), 1.0) << k;
+    EXPECT_LT(j[k]["Ka"].get<double>(), 1.0) << k;
+  }
+  EXPECT_NEAR(j["rankine"]["Kp"].get<double>(), 3.0, 1e-12);
+  // Lower bound < slip-line solution < Coulomb for the passive side.
+  EXPECT_LT(j["powrie"]["Kp"].get<double>(),
+            j["sokolovskii"]["Kp"].get<double>());
+  EXPECT_LT(j["sokolovskii"]["Kp"].get<double>(),
+            j["coulomb"]["Kp"].get<double>());
+  const CliRun smooth = rampart("theory --phi 25 --delta 0 --json");
+  ASSERT_EQ(smooth.code, 0);
+  const auto s = nlohmann::json::parse(smooth.out);
+  EXPECT_NEAR(
+      s["sokolovskii"]["Kp"].get<double>() / s["rankine"]["Kp"].get<double>(),
+      1.0, 1e-6);
+  const CliRun bad = rampart("theory --phi 30 --delta 31");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--delta"), std::string::npos) << bad.out;
+  EXPECT_EQ(rampart("theory --phi 95 --delta 0").code, 2);
+}
