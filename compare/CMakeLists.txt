@@ -13,6 +13,8 @@ add_library(rampart_compare STATIC
   src/dlo_blocks_job.cpp
   src/earth_pressure.cpp
   src/characteristics.cpp
+  src/statistics.cpp
+  src/design_check.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated
