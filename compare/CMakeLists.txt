@@ -15,6 +15,7 @@ add_library(rampart_compare STATIC
   src/characteristics.cpp
   src/statistics.cpp
   src/design_check.cpp
+  src/strength_source.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

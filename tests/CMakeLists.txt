@@ -31,6 +31,7 @@ rampart_test(test_compare compare
   compare/test_biaxial_study.cpp
   compare/test_earth_pressure.cpp
   compare/test_design_check.cpp
+  compare/test_strength_source.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
