@@ -10,7 +10,8 @@ DEMO_OUT ?= out/demo
 APT_PACKAGES := g++ cmake make pkg-config clang-format \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
-  libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev
+  libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev \
+  libcairo2-dev chromium
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

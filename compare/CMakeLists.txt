@@ -16,13 +16,17 @@ add_library(rampart_compare STATIC
   src/statistics.cpp
   src/design_check.cpp
   src/strength_source.cpp
+  src/plot.cpp
+  src/worker_pool.cpp
+  src/report.cpp
+  src/compare_job.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated
   PRIVATE src)
 target_link_libraries(rampart_compare
   PUBLIC rampart_packing rampart_dem rampart_dlo nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::TOMLPP)
+  PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO)
 
 add_executable(rampart cli/main.cpp)
 target_link_libraries(rampart PRIVATE rampart_compare CLI11::CLI11)

@@ -37,6 +37,7 @@ target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_compare rampart)
+target_link_libraries(test_compare PRIVATE PkgConfig::CAIRO)
 
 set(RAMPART_TEST_LIBS rampart_dlo)
 rampart_test(test_dlo dlo

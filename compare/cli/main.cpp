@@ -9,6 +9,7 @@
 #include "rampart/compare/biaxial_study.hpp"
 #include "rampart/compare/case_file.hpp"
 #include "rampart/compare/characteristics.hpp"
+#include "rampart/compare/compare_job.hpp"
 #include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
 #include "rampart/compare/dlo_blocks_job.hpp"
@@ -16,6 +17,7 @@
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/pack_job.hpp"
+#include "rampart/default_case.hpp"
 #include "rampart/version.hpp"
 
 namespace rc = rampart::compare;
@@ -59,10 +61,12 @@ nlohmann::json run_scene(const rc::Case& c, const fs::path& dir) {
   if (kind == "wall") return rc::run_dem_wall_job(c, dir);
   if (kind == "biaxial") return rc::run_dem_biaxial_job(c, dir);
   if (kind == "dlo-blocks") return rc::run_dlo_blocks_job(c, dir);
-  throw rc::InputError("scene.kind = \"" + kind +
-                           "\": this scene is not available yet (available: "
-                           "pack, dlo-wall, dlo-blocks, wall, biaxial)",
-                       "scene.kind");
+  if (kind == "compare") return rc::run_compare_job(c, dir);
+  throw rc::InputError(
+      "scene.kind = \"" + kind +
+          "\": this scene is not available yet (available: "
+          "pack, dlo-wall, dlo-blocks, wall, biaxial, compare)",
+      "scene.kind");
 }
 
 struct PackArgs {
@@ -230,7 +234,9 @@ int main(int argc, char** argv) {
   std::string run_out;
   std::vector<std::string> overrides;
   bool run_json = false;
-  run->add_option("case", case_path, "case file (TOML)")->required();
+  run->add_option("case", case_path,
+                  "case file (TOML); none: the built-in default comparison "
+                  "(cases/compare.toml)");
   run->add_option("--out", run_out, "output folder (default out/<case name>)");
   run->add_option("--set", overrides,
                   "override a case field: key.path=value (repeatable)");
@@ -271,6 +277,28 @@ int main(int argc, char** argv) {
   area->excludes(circ);
   pack->add_option("--out", pack_out, "output folder")->required();
   pack->add_flag("--json", pack_json, "print the summary JSON on stdout");
+
+  // rampart compare --case F [--set k=v]... --out DIR [--seeds K] [--jobs N]
+  auto* compare = app.add_subcommand(
+      "compare",
+      "the coupled pipeline: biaxial strength, DEM wall seeds, DLO, theory, "
+      "design check; summary.json, comparison.csv, figures, report.html");
+  std::string compare_case, compare_out, compare_cache;
+  std::vector<std::string> compare_overrides;
+  std::optional<std::int64_t> compare_seeds;
+  int compare_jobs = 0;
+  bool compare_json = false;
+  compare->add_option("--case", compare_case, "case file (TOML)")->required();
+  compare->add_option("--set", compare_overrides,
+                      "override a case field: key.path=value (repeatable)");
+  compare->add_option("--out", compare_out, "output folder")->required();
+  compare->add_option("--seeds", compare_seeds,
+                      "independent DEM backfills (default compare.seeds)");
+  compare->add_option("--jobs", compare_jobs,
+                      "worker processes (default: the number of cores)");
+  compare->add_option("--cache", compare_cache,
+                      "folder of cached biaxial runs (default OUT/cache)");
+  compare->add_flag("--json", compare_json, "print the summary JSON on stdout");
 
   // rampart dem wall --case F [--set k=v]... --out DIR [--json]
   auto* dem_cmd = app.add_subcommand("dem", "discrete element scenes (Box2D)");
@@ -434,12 +462,35 @@ int main(int argc, char** argv) {
   }
 
   if (*run) {
-    const fs::path dir = run_out.empty()
-                             ? fs::path("out") / fs::path(case_path).stem()
-                             : fs::path(run_out);
+    const std::string name = case_path.empty()
+                                 ? std::string(rampart::kDefaultCaseName)
+                                 : fs::path(case_path).stem().string();
+    const fs::path dir =
+        run_out.empty() ? fs::path("out") / name : fs::path(run_out);
     return guarded(dir, [&] {
-      const rc::Case c = rc::load_case_file(case_path, overrides);
-      report(run_scene(c, dir), dir, run_json);
+      const rc::Case c =
+          case_path.empty()
+              ? rc::load_case_string(rampart::kDefaultCase, overrides)
+              : rc::load_case_file(case_path, overrides);
+      const nlohmann::json s = run_scene(c, dir);
+      report(s, dir, run_json);
+      if (s.value("scene", "") == "compare")
+        std::cerr << "rampart: report: " << (dir / "report.html").string()
+                  << "\n";
+    });
+  }
+  if (*compare) {
+    const fs::path dir = compare_out;
+    return guarded(dir, [&] {
+      rc::Case c = rc::load_case_file(compare_case, compare_overrides);
+      if (compare_seeds) c.set("compare.seeds", *compare_seeds);
+      c.validate();
+      rc::CompareRunOptions o;
+      o.jobs = compare_jobs;
+      o.cache = compare_cache;
+      report(rc::run_compare_job(c, dir, o), dir, compare_json);
+      std::cerr << "rampart: report: " << (dir / "report.html").string()
+                << "\n";
     });
   }
   if (*pack) {

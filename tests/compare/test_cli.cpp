@@ -1,4 +1,5 @@
 // The rampart executable end to end: exit codes, outputs, messages.
+#include <cairo.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -451,4 +452,89 @@ TEST(Cli, TheoryPrintsEveryCoefficientAndRejectsDeltaAbovePhi) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("--delta"), std::string::npos) << bad.out;
   EXPECT_EQ(rampart("theory --phi 95 --delta 0").code, 2);
+}
+
+// Non-white pixels of a PNG (cairo reads it).
+long inked_pixels(const fs::path& png) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(s);
+    return -1;
+  }
+  cairo_surface_flush(s);
+  const int w = cairo_image_surface_get_width(s),
+            h = cairo_image_surface_get_height(s),
+            stride = cairo_image_surface_get_stride(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  long inked = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const auto* p = data + y * stride + 4 * x;
+      if (p[0] < 200 || p[1] < 200 || p[2] < 200) ++inked;
+    }
+  cairo_surface_destroy(s);
+  return inked;
+}
+
+TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
+  const fs::path d = fresh_dir("compare");
+  const CliRun r = rampart(
+      "compare --case " + std::string(RAMPART_SOURCE_DIR) +
+      "/cases/compare.toml --set wall.height_particles=6 --set "
+      "wall.travel=0.03 --set biaxial.width_particles=6 --set "
+      "biaxial.axial_strain_limit=0.02 --set dlo.nodes=300 --seeds 2 --out " +
+      d.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f :
+       {"summary.json", "comparison.csv", "K_vs_dH.png", "K_vs_dH.pdf",
+        "K_vs_dH.svg", "report.html", "case.resolved.toml",
+        "dem/seed_1/summary.json", "dem/seed_2/summary.json",
+        "dlo/phi_crit_delta_mobilised/mechanism.svg"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  const auto s = read_json(d / "summary.json");
+  EXPECT_EQ(s["dem"]["seeds"], 2);
+  EXPECT_EQ(s["dem"]["K_peak"]["n"], 2);
+  EXPECT_LE(s["dem"]["K_peak"]["ci95_low"].get<double>(),
+            s["dem"]["K_peak"]["mean"].get<double>());
+  EXPECT_EQ(s["strength"]["source"], "biaxial");
+  // Five methods at four (phi, delta) pairs; smooth wall: every theory and
+  // the DLO give Rankine for each phi (DLO within its discretisation).
+  ASSERT_EQ(s["comparison"].size(), 20u);
+  for (const auto& row : s["comparison"]) {
+    const double phi = row["phi_deg"].get<double>() * M_PI / 180.0;
+    const double rankine = (1 + std::sin(phi)) / (1 - std::sin(phi));
+    EXPECT_NEAR(row["K"].get<double>() / rankine, 1.0,
+                row["method"] == "dlo" ? 5e-3 : 1e-6)
+        << row["method"];
+  }
+  EXPECT_EQ(s["design_check"].size(), 2u);
+  EXPECT_GT(inked_pixels(d / "K_vs_dH.png"), 1000);
+
+  // The report opens in headless Chromium and is not blank.
+  const fs::path shot = d / "report_screenshot.png";
+  const std::string cmd =
+      "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
+      "--window-size=1200,1600 --screenshot=" +
+      shot.string() + " file://" + fs::absolute(d / "report.html").string() +
+      " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_GT(inked_pixels(shot), 20000);
+
+  // A second run finds the biaxial test in its cache.
+  const fs::path d2 = fresh_dir("compare_again");
+  const CliRun again = rampart(
+      "compare --case " + std::string(RAMPART_SOURCE_DIR) +
+      "/cases/compare.toml --set wall.height_particles=6 --set "
+      "wall.travel=0.03 --set biaxial.width_particles=6 --set "
+      "biaxial.axial_strain_limit=0.02 --set dlo.nodes=300 --seeds 1 --cache " +
+      (d / "cache").string() + " --out " + d2.string());
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_TRUE(read_json(d2 / "summary.json")["strength"]["reused"].get<bool>());
+
+  const CliRun bad =
+      rampart("compare --case " + std::string(RAMPART_SOURCE_DIR) +
+              "/cases/compare.toml --set wall.friction=2 --out " +
+              fresh_dir("compare_bad").string());
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("wall.friction"), std::string::npos);
 }

@@ -1,0 +1,24 @@
+// Independent runs in parallel worker processes: each task runs in a
+// forked child (its own address space, so Box2D worlds and solver state
+// never meet), at most `jobs` at a time. A task reports through the files
+// it writes; its exit status is its error's exit code (design.md §4).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rampart::compare {
+
+struct TaskOutcome {
+  int exit_code = 0;    // 0 success; 2 invalid input; 3 failed solve; 1 other
+  std::string message;  // the error's text when the task threw
+};
+
+// Runs every task; returns one outcome per task in order. jobs <= 0: the
+// number of cores. A task that throws exits with exit_code_of(error) and
+// its message is passed back through a pipe.
+std::vector<TaskOutcome> run_in_processes(
+    const std::vector<std::function<void()>>& tasks, int jobs);
+
+}  // namespace rampart::compare

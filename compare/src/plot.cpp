@@ -1,0 +1,273 @@
+#include "rampart/compare/plot.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "rampart/compare/output.hpp"
+
+namespace rampart::compare {
+namespace {
+
+struct Range {
+  double lo = std::numeric_limits<double>::max();
+  double hi = -std::numeric_limits<double>::max();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return lo > hi; }
+};
+
+// Tick spacing of 1, 2 or 5 times a power of ten giving about 6 ticks.
+double nice_step(double span) {
+  if (!(span > 0)) return 1.0;
+  const double raw = span / 6.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw) return m * p;
+  return 10.0 * p;
+}
+
+std::string tick_text(double v, double step) {
+  char buf[32];
+  const int digits =
+      std::max(0, static_cast<int>(-std::floor(std::log10(step))));
+  std::snprintf(buf, sizeof buf, "%.*f", digits,
+                std::abs(v) < 1e-12 * step ? 0.0 : v);
+  return buf;
+}
+
+void set_colour(cairo_t* cr, Colour c) {
+  cairo_set_source_rgb(cr, c.r, c.g, c.b);
+}
+
+void text_at(cairo_t* cr, double x, double y, const std::string& s,
+             double align_x = 0.0, double align_y = 0.0) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, x - align_x * e.width - e.x_bearing,
+                y - align_y * e.height - e.y_bearing);
+  cairo_show_text(cr, s.c_str());
+}
+
+void draw(const Plot& p, cairo_t* cr) {
+  const double W = p.width, H = p.height;
+  // The right margin fits the widest level label.
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 10);
+  double widest = 0;
+  for (const PlotLevel& l : p.levels) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, l.label.c_str(), &e);
+    widest = std::max(widest, e.x_advance);
+  }
+  const double left = 70, top = 40, bottom = 55;
+  const double right = std::clamp(widest + 16, 30.0, 0.45 * W);
+  const double pw = W - left - right, ph = H - top - bottom;
+  Range xr, yr;
+  for (const PlotSeries& s : p.series) {
+    for (double v : s.x) xr.add(v);
+    for (double v : s.y) yr.add(v);
+  }
+  for (const PlotLevel& l : p.levels) yr.add(l.y);
+  for (const PlotMark& m : p.marks) xr.add(m.x);
+  for (const PlotPoint& q : p.points) {
+    xr.add(q.x);
+    yr.add(q.y);
+  }
+  if (xr.empty()) xr = {0, 1};
+  if (yr.empty()) yr = {0, 1};
+  if (p.y_from_zero) yr.lo = std::min(yr.lo, 0.0);
+  if (xr.hi == xr.lo) xr.hi = xr.lo + 1;
+  if (yr.hi == yr.lo) yr.hi = yr.lo + 1;
+  const double xs = nice_step(xr.hi - xr.lo), ys = nice_step(yr.hi - yr.lo);
+  const double x0 = std::floor(xr.lo / xs) * xs,
+               x1 = std::ceil(xr.hi / xs) * xs;
+  const double y0 = std::floor(yr.lo / ys) * ys,
+               y1 = std::ceil(yr.hi / ys) * ys;
+  auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
+  auto Y = [&](double y) { return top + (y1 - y) / (y1 - y0) * ph; };
+
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 11);
+  // Grid and ticks.
+  cairo_set_line_width(cr, 0.5);
+  for (double x = x0; x <= x1 + 1e-9 * xs; x += xs) {
+    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, X(x), top);
+    cairo_line_to(cr, X(x), top + ph);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    text_at(cr, X(x), top + ph + 6, tick_text(x, xs), 0.5, 0.0);
+  }
+  for (double y = y0; y <= y1 + 1e-9 * ys; y += ys) {
+    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, left, Y(y));
+    cairo_line_to(cr, left + pw, Y(y));
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    text_at(cr, left - 6, Y(y), tick_text(y, ys), 1.0, 0.5);
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, left, top, pw, ph);
+  cairo_stroke(cr);
+  cairo_set_font_size(cr, 12);
+  text_at(cr, left + pw / 2, H - 18, p.x_label, 0.5, 0.5);
+  cairo_save(cr);
+  cairo_translate(cr, 18, top + ph / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text_at(cr, 0, 0, p.y_label, 0.5, 0.5);
+  cairo_restore(cr);
+  cairo_set_font_size(cr, 13);
+  text_at(cr, left + pw / 2, 18, p.title, 0.5, 0.5);
+
+  // Data, clipped to the plot area.
+  cairo_save(cr);
+  cairo_rectangle(cr, left, top, pw, ph);
+  cairo_clip(cr);
+  const double dash[] = {6.0, 4.0};
+  for (const PlotMark& m : p.marks) {
+    set_colour(cr, m.colour);
+    cairo_set_line_width(cr, 1.0);
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_move_to(cr, X(m.x), top);
+    cairo_line_to(cr, X(m.x), top + ph);
+    cairo_stroke(cr);
+  }
+  for (const PlotLevel& l : p.levels) {
+    set_colour(cr, l.colour);
+    cairo_set_line_width(cr, 1.2);
+    cairo_set_dash(cr, dash, l.dashed ? 2 : 0, 0);
+    cairo_move_to(cr, left, Y(l.y));
+    cairo_line_to(cr, left + pw, Y(l.y));
+    cairo_stroke(cr);
+  }
+  for (const PlotSeries& s : p.series) {
+    set_colour(cr, s.colour);
+    cairo_set_line_width(cr, s.width);
+    cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
+    bool pen = false;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        pen = false;
+        continue;
+      }
+      if (pen)
+        cairo_line_to(cr, X(s.x[i]), Y(s.y[i]));
+      else
+        cairo_move_to(cr, X(s.x[i]), Y(s.y[i]));
+      pen = true;
+    }
+    cairo_stroke(cr);
+  }
+  cairo_set_dash(cr, nullptr, 0, 0);
+  for (const PlotPoint& q : p.points) {
+    set_colour(cr, q.colour);
+    cairo_arc(cr, X(q.x), Y(q.y), 4, 0, 2 * M_PI);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+
+  // Labels of levels, marks and points outside or beside the data.
+  cairo_set_font_size(cr, 10);
+  // Level labels at their line, pushed apart so none overlaps (12 px).
+  std::vector<std::pair<double, const PlotLevel*>> labels;
+  for (const PlotLevel& l : p.levels) labels.push_back({Y(l.y), &l});
+  std::sort(labels.begin(), labels.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 1; i < labels.size(); ++i)
+    labels[i].first = std::max(labels[i].first, labels[i - 1].first + 12.0);
+  for (const auto& [y, l] : labels) {
+    set_colour(cr, l->colour);
+    text_at(cr, left + pw + 6, y, l->label, 0.0, 0.5);
+  }
+  for (const PlotMark& m : p.marks) {
+    set_colour(cr, m.colour);
+    text_at(cr, X(m.x) + 3, top + 4, m.label, 0.0, 0.0);
+  }
+  for (const PlotPoint& q : p.points) {
+    set_colour(cr, q.colour);
+    text_at(cr, X(q.x) + 6, Y(q.y) - 6, q.label, 0.0, 1.0);
+  }
+  // Legend of the series, top right inside the plot.
+  double ly = top + 10;
+  for (const PlotSeries& s : p.series) {
+    if (s.label.empty()) continue;
+    set_colour(cr, s.colour);
+    cairo_set_line_width(cr, s.width);
+    cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
+    cairo_move_to(cr, left + pw - 120, ly);
+    cairo_line_to(cr, left + pw - 100, ly);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text_at(cr, left + pw - 95, ly, s.label, 0.0, 0.5);
+    ly += 15;
+  }
+}
+
+cairo_status_t append(void* closure, const unsigned char* data,
+                      unsigned int length) {
+  static_cast<std::string*>(closure)->append(
+      reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// Renders into a string through a stream surface of the given kind.
+std::string render(const Plot& p, const char* kind) {
+  std::string out;
+  cairo_surface_t* s = nullptr;
+  if (std::string(kind) == "svg")
+    s = cairo_svg_surface_create_for_stream(append, &out, p.width, p.height);
+  else
+    s = cairo_pdf_surface_create_for_stream(append, &out, p.width, p.height);
+  cairo_t* cr = cairo_create(s);
+  draw(p, cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(s);
+  const cairo_status_t st = cairo_surface_status(s);
+  cairo_surface_destroy(s);
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw OutputError(std::string("cairo: ") + cairo_status_to_string(st));
+  return out;
+}
+
+std::string render_png(const Plot& p) {
+  cairo_surface_t* s =
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(p.width),
+                                 static_cast<int>(p.height));
+  cairo_t* cr = cairo_create(s);
+  draw(p, cr);
+  cairo_destroy(cr);
+  std::string out;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(s, append, &out);
+  cairo_surface_destroy(s);
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw OutputError(std::string("cairo: ") + cairo_status_to_string(st));
+  return out;
+}
+
+}  // namespace
+
+std::string plot_svg(const Plot& plot) { return render(plot, "svg"); }
+
+void write_plot(const Plot& plot, const std::filesystem::path& stem) {
+  const std::string base = stem.string();
+  write_file_atomic(base + ".png", render_png(plot));
+  write_file_atomic(base + ".pdf", render(plot, "pdf"));
+  write_file_atomic(base + ".svg", render(plot, "svg"));
+}
+
+}  // namespace rampart::compare

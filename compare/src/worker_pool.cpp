@@ -1,0 +1,83 @@
+#include "rampart/compare/worker_pool.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <thread>
+
+#include "rampart/compare/output.hpp"
+
+namespace rampart::compare {
+namespace {
+
+struct Running {
+  std::size_t task = 0;
+  int pipe = -1;
+};
+
+std::string drain(int fd) {
+  std::string s;
+  char buf[4096];
+  for (ssize_t n; (n = read(fd, buf, sizeof buf)) > 0;) s.append(buf, n);
+  close(fd);
+  return s;
+}
+
+}  // namespace
+
+std::vector<TaskOutcome> run_in_processes(
+    const std::vector<std::function<void()>>& tasks, int jobs) {
+  if (jobs <= 0) jobs = static_cast<int>(std::thread::hardware_concurrency());
+  if (jobs <= 0) jobs = 1;
+  std::vector<TaskOutcome> out(tasks.size());
+  std::map<pid_t, Running> running;
+  std::size_t next = 0;
+  std::fflush(nullptr);  // no buffered output duplicated into the children
+  while (next < tasks.size() || !running.empty()) {
+    while (next < tasks.size() && static_cast<int>(running.size()) < jobs) {
+      int fds[2];
+      if (pipe(fds) != 0) throw OutputError("worker pool: pipe() failed");
+      const pid_t pid = fork();
+      if (pid < 0) throw OutputError("worker pool: fork() failed");
+      if (pid == 0) {
+        close(fds[0]);
+        int code = 0;
+        try {
+          tasks[next]();
+        } catch (const std::exception& e) {
+          code = static_cast<int>(exit_code_of(e));
+          const std::string m = std::string(e.what()).substr(0, 4000);
+          (void)!write(fds[1], m.data(), m.size());
+        }
+        close(fds[1]);
+        std::fflush(nullptr);
+        _exit(code);
+      }
+      close(fds[1]);
+      running[pid] = {next, fds[0]};
+      ++next;
+    }
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, 0);
+    if (done < 0) break;
+    auto it = running.find(done);
+    if (it == running.end()) continue;
+    TaskOutcome& o = out[it->second.task];
+    o.message = drain(it->second.pipe);
+    if (WIFEXITED(status))
+      o.exit_code = WEXITSTATUS(status);
+    else {
+      o.exit_code = 1;
+      if (o.message.empty())
+        o.message = "worker killed by signal " +
+                    std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    }
+    running.erase(it);
+  }
+  return out;
+}
+
+}  // namespace rampart::compare
