@@ -3,7 +3,7 @@
 
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
-DEMO_CASE ?= cases/demo.toml
+DEMO_CASE ?= cases/compare.toml
 DEMO_OUT ?= out/demo
 
 # Debian 12 packages the build and the tests need.
@@ -42,13 +42,14 @@ test: build
 
 demo: build
 	$(BUILD_DIR)/rampart run $(DEMO_CASE) --out $(DEMO_OUT)
-	@echo "demo output: $(DEMO_OUT)/ (summary.json, packing.json, packing.svg, case.resolved.toml)"
+	@echo "demo report: $(DEMO_OUT)/report.html (and summary.json, comparison.csv, K_vs_dH.png/pdf/svg)"
 
 bench: build
 	$(BUILD_DIR)/bench_packing
 	$(BUILD_DIR)/bench_dem
 	$(BUILD_DIR)/bench_dlo
 	$(BUILD_DIR)/bench_biaxial
+	$(BUILD_DIR)/bench_blocks
 
 FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' '*.hpp.in' 2>/dev/null)
 
