@@ -13,6 +13,7 @@
 #include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
 #include "rampart/compare/design_check.hpp"
+#include "rampart/compare/dlo_blocks_job.hpp"
 #include "rampart/compare/dlo_job.hpp"
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/output.hpp"
@@ -135,15 +136,36 @@ json run_compare_job(const Case& input, const fs::path& dir,
       (void)run_dem_wall_job(w, d);
     });
   }
+  // An in-situ packing is also a set of rigid blocks: the block analysis
+  // of each seed's packing (the very cells its DEM wall starts from).
+  const bool in_situ = c.get_string("particles.shape") == "voronoi" &&
+                       c.get_string("packing.method") == "in_situ";
+  std::vector<fs::path> block_dirs;
+  if (in_situ)
+    for (int i = 0; i < seeds; ++i) {
+      const std::int64_t seed = seed0 + i;
+      block_dirs.push_back(dir / "blocks" / ("seed_" + std::to_string(seed)));
+      tasks.push_back([&c, seed, d = block_dirs.back()] {
+        Case b = c;
+        b.set("scene.kind", std::string("dlo-blocks"));
+        b.set("scene.seed", seed);
+        (void)run_dlo_blocks_job(b, d);
+      });
+    }
   const auto outcomes = run_in_processes(tasks, options.jobs);
-  for (std::size_t k = 0; k < outcomes.size(); ++k)
-    if (outcomes[k].exit_code != 0)
+  const std::size_t first_seed = from_biaxial ? 1 : 0;
+  for (std::size_t k = 0; k < outcomes.size(); ++k) {
+    if (outcomes[k].exit_code == 0) continue;
+    if (from_biaxial && k == 0) throw_outcome("biaxial test", outcomes[k]);
+    if (k < first_seed + seed_dirs.size())
       throw_outcome(
-          from_biaxial && k == 0
-              ? std::string("biaxial test")
-              : "DEM wall, " +
-                    seed_dirs[k - (from_biaxial ? 1 : 0)].filename().string(),
+          "DEM wall, " + seed_dirs[k - first_seed].filename().string(),
           outcomes[k]);
+    throw_outcome(
+        "block analysis, " +
+            block_dirs[k - first_seed - seed_dirs.size()].filename().string(),
+        outcomes[k]);
+  }
 
   json strength;
   double phi_peak = c.get_double("compare.phi"), phi_crit = phi_peak;
@@ -247,10 +269,19 @@ json run_compare_job(const Case& input, const fs::path& dir,
       (void)run_dlo_wall_job(dlo_case(q.phi, q.delta), d);
     });
   }
+  // A DLO that fails (e.g. numerically, at a very high phi) is recorded
+  // in its row and the comparison goes on with the other models; invalid
+  // input still stops it.
   const auto dlo_outcomes = run_in_processes(dlo_tasks, options.jobs);
-  for (std::size_t k = 0; k < dlo_outcomes.size(); ++k)
-    if (dlo_outcomes[k].exit_code != 0)
+  json dlo_failures = json::array();
+  for (std::size_t k = 0; k < dlo_outcomes.size(); ++k) {
+    if (dlo_outcomes[k].exit_code == 2)
       throw_outcome("DLO " + dlo_dirs[k].filename().string(), dlo_outcomes[k]);
+    if (dlo_outcomes[k].exit_code != 0)
+      dlo_failures.push_back({{"run", dlo_dirs[k].filename().string()},
+                              {"exit_code", dlo_outcomes[k].exit_code},
+                              {"message", dlo_outcomes[k].message}});
+  }
 
   // Every model at every pair; ratios of the DEM to each.
   json rows = json::array();
@@ -283,7 +314,9 @@ json run_compare_job(const Case& input, const fs::path& dir,
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const PhiDelta& q = pairs[k];
     const double dlo_K =
-        read_json_file(dlo_dirs[k] / "summary.json").at("K").get<double>();
+        dlo_outcomes[k].exit_code == 0
+            ? read_json_file(dlo_dirs[k] / "summary.json").at("K").get<double>()
+            : NAN;
     const EarthPressure r = rankine(q.phi), co = coulomb(q.phi, q.delta),
                         po = powrie(q.phi, q.delta);
     const CharacteristicsResult so = sokolovskii(q.phi, q.delta, passive);
@@ -296,10 +329,26 @@ json run_compare_job(const Case& input, const fs::path& dir,
         {"sokolovskii", so.K}};
     for (const auto& [method, K] : ks) {
       add_row(method, q, K);
+      if (!std::isfinite(K)) continue;
       if (k == 0 || (k == 2 && (method == "dlo" || method == "sokolovskii")))
         levels.push_back(
             {display_name(method) + (k == 0 ? "|φ_crit" : "|φ_peak"), K});
     }
+  }
+
+  json blocks;
+  if (in_situ) {
+    std::vector<double> kb;
+    for (const fs::path& d : block_dirs)
+      kb.push_back(read_json_file(d / "summary.json").at("K").get<double>());
+    const MeanInterval m = mean_interval(kb);
+    blocks = {{"K", interval_json(m)}, {"runs", kb.size()}};
+    // The blocks' strength is the interface friction, not a soil phi.
+    PhiDelta q{"interface", "wall",
+               deg(std::atan(c.get_double("particles.friction"))), delta_w,
+               false};
+    add_row("blocks", q, m.mean);
+    levels.push_back({"Blocks|(rigid, associative)", m.mean});
   }
 
   // design (passive resistance only).
@@ -310,8 +359,10 @@ json run_compare_job(const Case& input, const fs::path& dir,
       const Case d = dlo_case(phi, delta);
       const dlo::WallOptions w = dlo_wall_options(d);
       const dlo::DloResult r = dlo::solve_dlo(dlo::wall_problem(w), dopt);
-      if (r.termination != dlo::LpTermination::kOptimal)
-        throw SolveError("design DLO: " + r.message);
+      if (r.termination != dlo::LpTermination::kOptimal) {
+        dlo_failures.push_back({{"run", "design"}, {"message", r.message}});
+        return static_cast<double>(NAN);
+      }
       return earth_pressure_coefficient(w, r.block_force);
     };
     for (const auto& [label, k] : std::vector<std::pair<std::string, double>>{
@@ -400,15 +451,17 @@ json run_compare_job(const Case& input, const fs::path& dir,
                   {"condition", dem::wall_condition_name(wall.wall.condition)},
                   {"strength", strength},
                   {"dem", dem_summary},
+                  {"blocks", blocks},
                   {"comparison", rows},
                   {"design_check", design},
+                  {"dlo_failures", dlo_failures},
                   {"figures", {"K_vs_dH.png", "K_vs_dH.pdf", "K_vs_dH.svg"}},
                   {"rampart_version", kVersion},
                   {"case", c.to_json()}};
   write_file_atomic(dir / "comparison.csv", csv);
   std::string mechanism;
   {
-    std::ifstream in(dlo_dirs[0] / "mechanism.svg");
+    std::ifstream in(dlo_dirs[0] / "mechanism.svg");  // empty if it failed
     mechanism.assign(std::istreambuf_iterator<char>(in), {});
   }
   std::string resolved;

@@ -90,6 +90,7 @@ dlo::DloOptions dlo_solver_options(const Case& c) {
   o.nodes = static_cast<int>(c.get_int("dlo.nodes"));
   o.solver = c.get_string("dlo.solver");
   o.adaptive = c.get_bool("dlo.adaptive");
+  o.time_limit = c.get_double("dlo.time_limit");
   return o;
 }
 

@@ -140,6 +140,13 @@ std::string report_html(const json& s, const std::string& k_svg,
          "</td><td>" + num(r["DEM_K_half_percent_over_K"], "%.2f") +
          "</td><td>" + num(r["DEM_K_critical_over_K"], "%.2f") + "</td></tr>\n";
   h += "</table>\n";
+  if (s.contains("dlo_failures") && !s["dlo_failures"].empty()) {
+    h += "<p>DLO runs without an answer (their rows show –):</p><ul>";
+    for (const json& f : s["dlo_failures"])
+      h += "<li>" + escape(f.value("run", "")) + ": " +
+           escape(f.value("message", "")) + "</li>";
+    h += "</ul>\n";
+  }
 
   h += "<h2>Mechanism</h2>\n<p>DLO slip lines for φ_crit and the DEM's "
        "mobilised wall friction (line width ∝ jump).</p>\n" +

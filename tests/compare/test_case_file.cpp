@@ -102,6 +102,7 @@ constexpr Golden kDocumentedDefaults[] = {
     {"dlo.nodes", "2000"},
     {"dlo.solver", "\"ipm\""},
     {"dlo.adaptive", "true"},
+    {"dlo.time_limit", "0.0"},
     {"dlo.phi", "30.0"},
     {"dlo.cohesion", "0.0"},
     {"dlo.gamma", "18000.0"},

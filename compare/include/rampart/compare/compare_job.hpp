@@ -17,6 +17,8 @@
 //               with delta = atan(wall.friction)
 //   theory   -> Rankine, Coulomb, Powrie and Sokolovskii for the same
 //               phi and delta
+//   blocks   -> for an in-situ Voronoi backfill, the rigid-block analysis
+//               of each seed's packing (run beside the DEM)
 //   design   -> EC7 DA1 C1/C2 design K_p (passive only) for k = 2/3 and 1
 //   outputs  -> summary.json, comparison.csv, K_vs_dH.{png,pdf,svg},
 //               report.html
