@@ -153,7 +153,7 @@ TEST(Cli, RunRejectsBadCasesWithExitTwo) {
   }
   const CliRun unknown =
       rampart("run " + std::string(RAMPART_SOURCE_DIR) +
-              "/cases/demo.toml --set scene.kind=compare --out " +
+              "/cases/demo.toml --set scene.kind=walls --out " +
               (dir / "w").string());
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("scene.kind"), std::string::npos);
