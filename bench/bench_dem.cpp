@@ -13,6 +13,7 @@
 //
 //   build/bench_dem [--max-particles N] [--blocks B] [--block S]
 //                   [--warmup W]
+//   build/bench_dem --full-wall
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/dem/wall_scene.hpp"
 #include "rampart/dem/world.hpp"
 #include "rampart/packing/seeds.hpp"
 #include "rampart/packing/shapes.hpp"
@@ -117,6 +119,21 @@ Timings time_modes(const packing::ParticleList& list, int warmup, int blocks,
 
 int main(int argc, char** argv) {
   int max_particles = 10000, blocks = 9, block = 20, warmup = 100;
+  // --full-wall: the full-size passive wall of methods §3.5 (the scene's
+  // defaults: dodecagons, condition B, H = 20 sizes, W = 4 H, travel to
+  // d/H = 1), timed once; about half an hour.
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--full-wall")) {
+      dem::WallScene scene(dem::WallSceneOptions{});
+      const dem::WallResult r = scene.run();
+      std::printf(
+          "full-size passive wall: %d particles, %ld steps, %.0f s (%.2f "
+          "ms/step), K_peak %.3f at d/H %.3f, K_critical %.3f, %s\n",
+          r.summary.particles, r.summary.steps, r.summary.seconds,
+          r.summary.ms_per_step, r.summary.K_peak, r.summary.d_over_h_at_peak,
+          r.summary.K_critical, dem::termination_name(r.status.kind));
+      return r.status.failed() ? 3 : 0;
+    }
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max-particles"))
       max_particles = std::atoi(argv[i + 1]);

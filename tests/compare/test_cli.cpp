@@ -151,10 +151,9 @@ TEST(Cli, RunRejectsBadCasesWithExitTwo) {
     EXPECT_NE(r.out.find(key), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(out / "summary.json"));
   }
-  const CliRun unknown =
-      rampart("run " + std::string(RAMPART_SOURCE_DIR) +
-              "/cases/demo.toml --set scene.kind=walls --out " +
-              (dir / "w").string());
+  const CliRun unknown = rampart(
+      "run " + std::string(RAMPART_SOURCE_DIR) +
+      "/cases/demo.toml --set scene.kind=walls --out " + (dir / "w").string());
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("scene.kind"), std::string::npos);
 }
