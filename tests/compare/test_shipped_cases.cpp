@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
-  int wall_cases = 0, biaxial_cases = 0, block_cases = 0;
+  int wall_cases = 0, biaxial_cases = 0, block_cases = 0, compare_cases = 0;
   for (const auto& entry :
        fs::directory_iterator(fs::path(RAMPART_SOURCE_DIR) / "cases")) {
     if (entry.path().extension() != ".toml") continue;
@@ -48,6 +48,13 @@ TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
       dem::BiaxialScene scene(o, std::move(backfill));
       const dem::RunStatus s = scene.build();
       EXPECT_FALSE(s.failed()) << s.message;
+    } else if (kind == "compare") {
+      ++compare_cases;
+      // The wall and the biaxial test it implies are valid scenes.
+      ASSERT_NO_THROW((void)dem_wall_options(c));
+      Case b = c;
+      b.set("scene.kind", std::string("biaxial"));
+      ASSERT_NO_THROW((void)dem_biaxial_options(b));
     } else if (kind == "dlo-blocks") {
       ++block_cases;
       // The problem is built (packing, interfaces, wall); the small ones
@@ -66,6 +73,7 @@ TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
   EXPECT_GE(wall_cases, 12);
   EXPECT_GE(biaxial_cases, 1);
   EXPECT_EQ(block_cases, 6);  // three packings, two sizes
+  EXPECT_GE(compare_cases, 17);
 }
 
 }  // namespace
