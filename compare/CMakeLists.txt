@@ -20,6 +20,7 @@ add_library(rampart_compare STATIC
   src/worker_pool.cpp
   src/report.cpp
   src/compare_job.cpp
+  src/particle_map.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

@@ -17,6 +17,7 @@
 #include "rampart/compare/dlo_job.hpp"
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/output.hpp"
+#include "rampart/compare/particle_map.hpp"
 #include "rampart/compare/plot.hpp"
 #include "rampart/compare/report.hpp"
 #include "rampart/compare/statistics.hpp"
@@ -446,6 +447,59 @@ json run_compare_job(const Case& input, const fs::path& dir,
       {"peak", mean_interval(dh_peak).mean, m_peak.mean, {0.8, 0.1, 0.1}});
   write_plot(plot, dir / "K_vs_dH");
 
+  // Particle maps of the first seed at its snapshots, and the mechanism
+  // overlay (DLO slip lines at phi_crit over the DEM rotation map at the
+  // snapshot nearest d/H = 2 %).
+  std::string overlay_svg;
+  json maps = json::array();
+  {
+    std::ifstream in(seed_dirs[0] / "snapshots.json");
+    const json snaps = in ? json::parse(in) : json();
+    std::ifstream mech(dlo_dirs[0] / "mechanism.json");
+    const json mechanism = mech ? json::parse(mech) : json();
+    const double toe = wall.wall.condition == dem::WallCondition::kB
+                           ? 5.0 * particle_size
+                           : 0.0;
+    int nearest = -1;
+    if (snaps.contains("snapshots")) {
+      for (std::size_t i = 0; i < snaps["snapshots"].size(); ++i) {
+        const json& sn = snaps["snapshots"][i];
+        const double dh = sn["d_over_H"].get<double>();
+        char stem[64];
+        std::snprintf(stem, sizeof stem, "map_dH_%g", dh);
+        ParticleMapOptions mo;
+        mo.particle_size = particle_size;
+        mo.force_chains = true;
+        mo.title =
+            "rotation (colour), displacement (arrows), normal forces "
+            "(lines); d/H = " +
+            format_number(dh);
+        write_particle_map(sn, mo, dir / stem);
+        maps.push_back(std::string(stem) + ".png");
+        if (nearest < 0 ||
+            std::abs(dh - 0.02) <
+                std::abs(snaps["snapshots"][nearest]["d_over_H"].get<double>() -
+                         0.02))
+          nearest = static_cast<int>(i);
+      }
+    }
+    if (nearest >= 0) {
+      const json& sn = snaps["snapshots"][nearest];
+      ParticleMapOptions mo;
+      mo.particle_size = particle_size;
+      mo.arrows = false;
+      mo.mechanism = mechanism;
+      mo.rankine_angle_deg =
+          passive ? 45.0 - 0.5 * phi_crit : 45.0 + 0.5 * phi_crit;
+      mo.toe_y = toe;
+      mo.title = "DEM rotation at d/H = " +
+                 format_number(sn["d_over_H"].get<double>()) +
+                 "; DLO slip lines (green, phi_crit); Rankine line (orange)";
+      overlay_svg = write_particle_map(sn, mo, dir / "mechanism_overlay");
+      maps.push_back("mechanism_overlay.png");
+    }
+  }
+
   json summary = {{"scene", "compare"},
                   {"mode", passive ? "passive" : "active"},
                   {"condition", dem::wall_condition_name(wall.wall.condition)},
@@ -456,11 +510,12 @@ json run_compare_job(const Case& input, const fs::path& dir,
                   {"design_check", design},
                   {"dlo_failures", dlo_failures},
                   {"figures", {"K_vs_dH.png", "K_vs_dH.pdf", "K_vs_dH.svg"}},
+                  {"maps", maps},
                   {"rampart_version", kVersion},
                   {"case", c.to_json()}};
   write_file_atomic(dir / "comparison.csv", csv);
-  std::string mechanism;
-  {
+  std::string mechanism = overlay_svg;
+  if (mechanism.empty()) {
     std::ifstream in(dlo_dirs[0] / "mechanism.svg");  // empty if it failed
     mechanism.assign(std::istreambuf_iterator<char>(in), {});
   }

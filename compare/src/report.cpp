@@ -149,7 +149,10 @@ std::string report_html(const json& s, const std::string& k_svg,
   }
 
   h += "<h2>Mechanism</h2>\n<p>DLO slip lines for φ_crit and the DEM's "
-       "mobilised wall friction (line width ∝ jump).</p>\n" +
+       "mobilised wall friction (green, line width ∝ jump) over the DEM's "
+       "accumulated particle rotation (blue clockwise, red anticlockwise) "
+       "near d/H = 2 %, with the Rankine rupture line from the wall toe "
+       "(orange, 45° ∓ φ_crit/2).</p>\n" +
        inline_svg(mechanism_svg) + "\n";
 
   h += "<h2>Design check (EN 1997-1, Design Approach 1)</h2>\n";

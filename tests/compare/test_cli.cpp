@@ -488,7 +488,8 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
        {"summary.json", "comparison.csv", "K_vs_dH.png", "K_vs_dH.pdf",
         "K_vs_dH.svg", "report.html", "case.resolved.toml",
         "dem/seed_1/summary.json", "dem/seed_2/summary.json",
-        "dlo/phi_crit_delta_mobilised/mechanism.svg"})
+        "dlo/phi_crit_delta_mobilised/mechanism.svg", "mechanism_overlay.png",
+        "mechanism_overlay.pdf", "mechanism_overlay.svg", "map_dH_0.02.png"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   const auto s = read_json(d / "summary.json");
   EXPECT_EQ(s["dem"]["seeds"], 2);
@@ -508,6 +509,7 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   }
   EXPECT_EQ(s["design_check"].size(), 2u);
   EXPECT_GT(inked_pixels(d / "K_vs_dH.png"), 1000);
+  EXPECT_GT(inked_pixels(d / "mechanism_overlay.png"), 10000);
 
   // The report opens in headless Chromium and is not blank.
   const fs::path shot = d / "report_screenshot.png";

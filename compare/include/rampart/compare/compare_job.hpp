@@ -21,7 +21,8 @@
 //               of each seed's packing (run beside the DEM)
 //   design   -> EC7 DA1 C1/C2 design K_p (passive only) for k = 2/3 and 1
 //   outputs  -> summary.json, comparison.csv, K_vs_dH.{png,pdf,svg},
-//               report.html
+//               particle maps of the first seed's snapshots and the
+//               mechanism overlay (map_dH_*, mechanism_overlay), report.html
 // A delta above the phi it is paired with is capped at phi (recorded).
 #pragma once
 

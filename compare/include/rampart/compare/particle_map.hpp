@@ -1,0 +1,35 @@
+// Particle maps of a DEM wall snapshot (methods §3.6), drawn with cairo:
+// every particle a disc of the mean size coloured by its accumulated
+// rotation (blue clockwise, red anticlockwise, full colour at the 95th
+// percentile of |rotation|), optional displacement arrows and normal
+// force chains (line width proportional to the force), and optionally the
+// DLO mechanism's slip lines over it at the same scale (the mechanism
+// overlay) with the Rankine rupture line from the wall toe.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace rampart::compare {
+
+struct ParticleMapOptions {
+  double particle_size = 1.0;  // m, disc diameter drawn
+  bool arrows = true;          // total displacement since the wall started
+  bool force_chains = false;   // particle-particle normal forces
+  // DLO mechanism.json (lines with "a", "b", "shear", "normal"); null: none.
+  nlohmann::json mechanism;
+  // Rankine rupture line from (0, toe_y) at this angle from horizontal
+  // (deg; 45 - phi/2 passive, 45 + phi/2 active); <= 0: none.
+  double rankine_angle_deg = 0.0;
+  double toe_y = 0.0;
+  std::string title;
+};
+
+// Writes STEM.png, STEM.pdf, STEM.svg for one snapshot (an element of
+// snapshots.json's "snapshots"). Returns the SVG text.
+std::string write_particle_map(const nlohmann::json& snapshot,
+                               const ParticleMapOptions& options,
+                               const std::filesystem::path& stem);
+
+}  // namespace rampart::compare

@@ -1,0 +1,236 @@
+#include "rampart/compare/particle_map.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "rampart/compare/output.hpp"
+
+namespace rampart::compare {
+namespace {
+
+using nlohmann::json;
+
+struct Frame {
+  double x0, y0, x1, y1, scale, margin;
+  double X(double x) const { return (x - x0) * scale + margin; }
+  double Y(double y) const { return (y1 - y) * scale + margin; }
+  double width() const { return (x1 - x0) * scale + 2 * margin; }
+  double height() const { return (y1 - y0) * scale + 2 * margin + 24; }
+};
+
+Frame frame_of(const json& snap, double d) {
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+  bool first = true;
+  for (const json& p : snap.at("particles")) {
+    const double x = p["position"][0].get<double>(),
+                 y = p["position"][1].get<double>();
+    if (first) {
+      x0 = x1 = x;
+      y0 = y1 = y;
+      first = false;
+    }
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  x0 = std::min(x0 - d, 0.0);
+  y0 = std::min(y0 - d, 0.0);
+  x1 += d;
+  y1 += d;
+  const double scale = 1200.0 / (x1 - x0);
+  return {x0, y0, x1, y1, scale, 20};
+}
+
+void spin_colour(cairo_t* cr, double s) {
+  s = std::clamp(s, -1.0, 1.0);
+  const double fade = 1.0 - std::abs(s);
+  if (s >= 0)
+    cairo_set_source_rgb(cr, 1.0, fade, fade);
+  else
+    cairo_set_source_rgb(cr, fade, fade, 1.0);
+}
+
+void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
+          cairo_t* cr) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  std::vector<double> rot;
+  for (const json& p : snap["particles"])
+    rot.push_back(std::abs(p["rotation"].get<double>()));
+  double scale = 0;
+  if (!rot.empty()) {
+    const std::size_t k = (rot.size() - 1) * 95 / 100;
+    std::nth_element(rot.begin(), rot.begin() + static_cast<long>(k),
+                     rot.end());
+    scale = rot[k];
+  }
+  const double r = 0.5 * o.particle_size * f.scale;
+  for (const json& p : snap["particles"]) {
+    const double x = f.X(p["position"][0].get<double>()),
+                 y = f.Y(p["position"][1].get<double>());
+    spin_colour(cr, scale > 0 ? p["rotation"].get<double>() / scale : 0.0);
+    cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    cairo_set_line_width(cr, 0.4);
+    cairo_stroke(cr);
+  }
+  // The base line (y = 0) and the wall's position (x = d).
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.5);
+  cairo_move_to(cr, f.X(f.x0), f.Y(0));
+  cairo_line_to(cr, f.X(f.x1), f.Y(0));
+  cairo_stroke(cr);
+  if (o.force_chains) {
+    std::map<int, std::pair<double, double>> at;
+    for (const json& p : snap["particles"])
+      at[p["id"].get<int>()] = {p["position"][0].get<double>(),
+                                p["position"][1].get<double>()};
+    double fmax = 0;
+    for (const json& c : snap["contacts"])
+      if (c["a"].get<int>() >= 0 && c["b"].get<int>() >= 0)
+        fmax = std::max(fmax, c["normal_force"].get<double>());
+    cairo_set_source_rgba(cr, 0.1, 0.1, 0.1, 0.8);
+    for (const json& c : snap["contacts"]) {
+      const int a = c["a"].get<int>(), b = c["b"].get<int>();
+      if (a < 0 || b < 0 || fmax <= 0) continue;
+      const auto pa = at.find(a), pb = at.find(b);
+      if (pa == at.end() || pb == at.end()) continue;
+      cairo_set_line_width(cr,
+                           0.2 + 3.0 * c["normal_force"].get<double>() / fmax);
+      cairo_move_to(cr, f.X(pa->second.first), f.Y(pa->second.second));
+      cairo_line_to(cr, f.X(pb->second.first), f.Y(pb->second.second));
+      cairo_stroke(cr);
+    }
+  }
+  if (o.arrows) {
+    std::vector<double> mag;
+    for (const json& p : snap["particles"])
+      mag.push_back(std::hypot(p["displacement"][0].get<double>(),
+                               p["displacement"][1].get<double>()));
+    double m95 = 0;
+    if (!mag.empty()) {
+      const std::size_t k = (mag.size() - 1) * 95 / 100;
+      std::nth_element(mag.begin(), mag.begin() + static_cast<long>(k),
+                       mag.end());
+      m95 = mag[k];
+    }
+    if (m95 > 0) {
+      const double len = 1.5 * o.particle_size / m95;  // metres per metre
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_set_line_width(cr, 0.6);
+      for (const json& p : snap["particles"]) {
+        double dx = p["displacement"][0].get<double>(),
+               dy = p["displacement"][1].get<double>();
+        const double m = std::hypot(dx, dy);
+        if (m < 0.05 * m95) continue;
+        if (m > 2 * m95) {
+          dx *= 2 * m95 / m;
+          dy *= 2 * m95 / m;
+        }
+        const double x = p["position"][0].get<double>(),
+                     y = p["position"][1].get<double>();
+        cairo_move_to(cr, f.X(x), f.Y(y));
+        cairo_line_to(cr, f.X(x + len * dx), f.Y(y + len * dy));
+        cairo_stroke(cr);
+      }
+    }
+  }
+  if (o.mechanism.is_object() && o.mechanism.contains("lines")) {
+    double jmax = 0;
+    for (const json& l : o.mechanism["lines"])
+      jmax = std::max(jmax, std::hypot(l["shear"].get<double>(),
+                                       l["normal"].get<double>()));
+    cairo_set_source_rgba(cr, 0.0, 0.55, 0.0, 0.9);
+    for (const json& l : o.mechanism["lines"]) {
+      const double j =
+          std::hypot(l["shear"].get<double>(), l["normal"].get<double>());
+      if (jmax <= 0 || j < 1e-6 * jmax) continue;
+      cairo_set_line_width(cr, 0.8 + 3.5 * j / jmax);
+      cairo_move_to(cr, f.X(l["a"][0].get<double>()),
+                    f.Y(l["a"][1].get<double>()));
+      cairo_line_to(cr, f.X(l["b"][0].get<double>()),
+                    f.Y(l["b"][1].get<double>()));
+      cairo_stroke(cr);
+    }
+  }
+  if (o.rankine_angle_deg > 0) {
+    const double a = o.rankine_angle_deg * M_PI / 180.0;
+    const double L = (f.x1 - f.x0) * 2;
+    const double dash[] = {8, 5};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_source_rgb(cr, 0.9, 0.5, 0.0);
+    cairo_set_line_width(cr, 1.5);
+    cairo_move_to(cr, f.X(0), f.Y(o.toe_y));
+    cairo_line_to(cr, f.X(L * std::cos(a)), f.Y(o.toe_y + L * std::sin(a)));
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 13);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_move_to(cr, f.margin, f.height() - 8);
+  cairo_show_text(cr, o.title.c_str());
+}
+
+cairo_status_t append(void* closure, const unsigned char* data,
+                      unsigned int length) {
+  static_cast<std::string*>(closure)->append(
+      reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+std::string render(const json& snap, const ParticleMapOptions& o,
+                   const Frame& f, const char* kind) {
+  std::string out;
+  cairo_surface_t* s = nullptr;
+  const std::string k = kind;
+  if (k == "svg")
+    s = cairo_svg_surface_create_for_stream(append, &out, f.width(),
+                                            f.height());
+  else if (k == "pdf")
+    s = cairo_pdf_surface_create_for_stream(append, &out, f.width(),
+                                            f.height());
+  else
+    s = cairo_image_surface_create(CAIRO_FORMAT_RGB24,
+                                   static_cast<int>(std::ceil(f.width())),
+                                   static_cast<int>(std::ceil(f.height())));
+  cairo_t* cr = cairo_create(s);
+  draw(snap, o, f, cr);
+  cairo_destroy(cr);
+  cairo_status_t st = CAIRO_STATUS_SUCCESS;
+  if (k == "png")
+    st = cairo_surface_write_to_png_stream(s, append, &out);
+  else
+    cairo_surface_finish(s);
+  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
+  cairo_surface_destroy(s);
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw OutputError(std::string("cairo: ") + cairo_status_to_string(st));
+  return out;
+}
+
+}  // namespace
+
+std::string write_particle_map(const json& snapshot,
+                               const ParticleMapOptions& options,
+                               const std::filesystem::path& stem) {
+  const Frame f = frame_of(snapshot, options.particle_size);
+  const std::string base = stem.string();
+  write_file_atomic(base + ".png", render(snapshot, options, f, "png"));
+  write_file_atomic(base + ".pdf", render(snapshot, options, f, "pdf"));
+  std::string svg = render(snapshot, options, f, "svg");
+  write_file_atomic(base + ".svg", svg);
+  return svg;
+}
+
+}  // namespace rampart::compare
