@@ -515,9 +515,10 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   const fs::path shot = d / "report_screenshot.png";
   const std::string cmd =
       "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
-      "--window-size=1200,1600 --screenshot=" +
-      shot.string() + " file://" + fs::absolute(d / "report.html").string() +
-      " > /dev/null 2>&1";
+      "--disable-dev-shm-usage --user-data-dir=" +
+      (d / "chromium_profile").string() +
+      " --window-size=1200,1600 --screenshot=" + shot.string() + " file://" +
+      fs::absolute(d / "report.html").string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   EXPECT_GT(inked_pixels(shot), 20000);
 
