@@ -124,7 +124,8 @@ PackResult make_pack(const Case& c) {
   }
   std::string why;
   pk::Packing cut;
-  if (!pk::chamfer(p, c.get_double("packing.chamfer"), &cut, &why))
+  if (!pk::chamfer(p, c.get_double("packing.chamfer"), &cut, &why,
+                   tessellation.min_edge))
     throw InputError("packing." + why, "packing.chamfer");
   if (!pk::shrink_by_skin(cut, c.get_double("packing.skin"), &out.packing,
                           &why))

@@ -1,6 +1,7 @@
 #include "rampart/packing/chamfer.hpp"
 
 #include <sstream>
+#include <vector>
 
 namespace rampart::packing {
 namespace {
@@ -15,8 +16,8 @@ Vec2 towards(Vec2 v, Vec2 w, double f) { return v + f * (w - v); }
 
 }  // namespace
 
-bool chamfer(const Packing& in, double fraction, Packing* out,
-             std::string* why) {
+bool chamfer(const Packing& in, double fraction, Packing* out, std::string* why,
+             double min_edge) {
   if (!(fraction >= 0.0 && fraction < 0.5)) {
     std::ostringstream m;
     m << "chamfer = " << fraction << ": must be in [0, 0.5)";
@@ -43,7 +44,37 @@ bool chamfer(const Packing& in, double fraction, Packing* out,
       }
       new_edge[i][k] = static_cast<int>(v.size()) - 1;
     }
-    out->cells[i] = ConvexPolygon(std::move(v));
+    // Merge vertices closer than min_edge into the midpoint of the pair
+    // (computed from the original pair, so a shared edge's two cells get
+    // the same point).
+    const std::size_t n = v.size();
+    std::vector<int> group(n);
+    std::vector<Vec2> merged;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!merged.empty() && k > 0 && distance(v[k], v[k - 1]) < min_edge &&
+          group[k - 1] == static_cast<int>(merged.size()) - 1 &&
+          (k < 2 || group[k - 2] != group[k - 1])) {
+        merged.back() = 0.5 * (v[k - 1] + v[k]);
+        group[k] = group[k - 1];
+        continue;
+      }
+      merged.push_back(v[k]);
+      group[k] = static_cast<int>(merged.size()) - 1;
+    }
+    // The pair across the wrap-around (last, first).
+    if (merged.size() > 3 && n > 1 && group[n - 1] != group[0] &&
+        group[n - 1] != (n > 1 ? group[n - 2] : -1) && group[0] != group[1] &&
+        distance(v[n - 1], v[0]) < min_edge) {
+      merged[0] = 0.5 * (v[n - 1] + v[0]);
+      merged.pop_back();
+      group[n - 1] = 0;
+    }
+    for (std::size_t k = 0; k < in.cells[i].size(); ++k) {
+      const int s = new_edge[i][k];
+      const int e = static_cast<int>((static_cast<std::size_t>(s) + 1) % n);
+      new_edge[i][k] = group[s] == group[e] ? -1 : group[s];
+    }
+    out->cells[i] = ConvexPolygon(std::move(merged));
   }
   for (Contact& c : out->contacts) {
     const ConvexPolygon& a = in.cells[c.a];
@@ -53,6 +84,14 @@ bool chamfer(const Packing& in, double fraction, Packing* out,
     c.q = towards(w, v, fraction);
     c.edge_a = new_edge[c.a][c.edge_a];
     c.edge_b = new_edge[c.b][c.edge_b];
+    if (c.edge_a < 0 || c.edge_b < 0) {
+      c.p = c.q = 0.5 * (c.p + c.q);
+    } else if (min_edge > 0) {
+      // A merged corner moves an end by less than min_edge / 2; the
+      // contact follows cell a (cell b's end may differ by as much).
+      c.p = out->cells[c.a][c.edge_a];
+      c.q = out->cells[c.a].at_cyclic(c.edge_a, 1);
+    }
   }
   return true;
 }

@@ -154,3 +154,56 @@ TEST(Skin, ASkinThatWouldCollapseACellIsRejected) {
   EXPECT_NE(why.find("skin"), std::string::npos);
   EXPECT_NE(why.find("collapse cell"), std::string::npos);
 }
+
+namespace rampart::packing {
+namespace {
+
+TEST(Chamfer, MinEdgeMergesVerticesBox2DWouldWeld) {
+  // Uniform seeds give short tessellation edges; with min_edge 3 mm every
+  // edge is at least 3 mm, but cutting 10 % off each end of a 3-4 mm edge
+  // leaves its cut points 2.4-3.2 mm apart. With min_edge on the chamfer
+  // too, no two consecutive vertices are closer than it, cells stay
+  // convex, and each surviving contact is still an edge of both cells.
+  const Rect domain{0, 0, 40, 20};
+  SeedOptions so;
+  so.kind = SeedKind::kUniform;
+  so.count = 800;
+  TessellationOptions to;
+  to.min_edge = 0.003;
+  const Packing base = tessellate(domain, make_seeds(domain, so), to);
+  Packing plain, merged;
+  std::string why;
+  ASSERT_TRUE(chamfer(base, 0.1, &plain, &why));
+  ASSERT_TRUE(chamfer(base, 0.1, &merged, &why, 0.003));
+  auto shortest = [](const Packing& p) {
+    double m = 1e300;
+    for (const ConvexPolygon& c : p.cells)
+      for (std::size_t k = 0; k < c.size(); ++k)
+        m = std::min(m, distance(c[k], c.at_cyclic(k, 1)));
+    return m;
+  };
+  EXPECT_LT(shortest(plain), 0.003);  // the case being fixed exists
+  EXPECT_GE(shortest(merged), 0.003);
+  int vanished = 0;
+  for (const Contact& k : merged.contacts) {
+    if (k.edge_a < 0 || k.edge_b < 0) {
+      ++vanished;
+      EXPECT_EQ(k.p, k.q);
+      continue;
+    }
+    EXPECT_EQ(merged.cells[k.a][k.edge_a], k.p);
+    EXPECT_LT(distance(merged.cells[k.b].at_cyclic(k.edge_b, 1), k.p), 0.0015);
+    EXPECT_LT(distance(merged.cells[k.b][k.edge_b], k.q), 0.0015);
+  }
+  for (const ConvexPolygon& c : merged.cells)
+    EXPECT_TRUE(c.is_convex_ccw(1e-9));
+  // Merging only trims slivers: the void ratio barely moves.
+  EXPECT_NEAR(void_ratio(merged), void_ratio(plain), 1e-4);
+  std::printf(
+      "[ info ] chamfer min_edge: shortest %.4g -> %.4g m, %d contacts "
+      "shrank to a point\n",
+      shortest(plain), shortest(merged), vanished);
+}
+
+}  // namespace
+}  // namespace rampart::packing

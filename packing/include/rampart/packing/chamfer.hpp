@@ -14,8 +14,16 @@ namespace rampart::packing {
 // and every shared edge keeps its middle (1 - 2 fraction) as the contact.
 // fraction in [0, 0.5); 0 returns the packing unchanged. Returns false
 // (with `why`) for a fraction out of range.
+// min_edge (m) > 0: two consecutive vertices of a chamfered cell closer
+// than it are merged into their midpoint (both cells sharing an edge merge
+// the same pair, so they still meet exactly); an edge that vanishes gets
+// index -1 in the contacts, whose segment then shrinks to that point; a
+// merged corner moves a contact end by less than min_edge / 2, and the
+// contact then follows cell a.
+// Cutting 10 % off a 3 mm tessellation edge leaves 2.4 mm between its cut
+// points, which Box2D would weld.
 bool chamfer(const Packing& tessellation, double fraction, Packing* out,
-             std::string* why);
+             std::string* why, double min_edge = 0.0);
 
 // (domain area - solid area) / solid area.
 double void_ratio(const Packing& packing);
