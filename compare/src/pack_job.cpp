@@ -128,7 +128,7 @@ PackResult make_pack(const Case& c) {
                    tessellation.min_edge))
     throw InputError("packing." + why, "packing.chamfer");
   if (!pk::shrink_by_skin(cut, c.get_double("packing.skin"), &out.packing,
-                          &why))
+                          &why, tessellation.min_edge))
     throw InputError("packing." + why, "packing.skin");
 
   nlohmann::json s = describe(out.packing);

@@ -1,5 +1,7 @@
 #include "rampart/packing/skin.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <sstream>
 
@@ -41,7 +43,7 @@ ConvexPolygon offset_inward(const ConvexPolygon& polygon, double t) {
 }
 
 bool shrink_by_skin(const Packing& in, double t, Packing* out,
-                    std::string* why) {
+                    std::string* why, double min_edge) {
   if (!(t >= 0.0) || !std::isfinite(t)) {
     std::ostringstream m;
     m << "skin = " << t << ": must be a finite thickness >= 0";
@@ -56,7 +58,8 @@ bool shrink_by_skin(const Packing& in, double t, Packing* out,
     // whose inscribed radius is barely above t would shrink to a sliver.
     ConvexPolygon s =
         offset_inward(in.cells[i], t)
-            .without_near_duplicates(1e-9 * std::sqrt(in.cells[i].area()));
+            .without_near_duplicates(
+                std::max(1e-9 * std::sqrt(in.cells[i].area()), min_edge));
     if (s.size() < 3) {
       std::ostringstream m;
       m << "skin = " << t << ": would collapse cell " << i

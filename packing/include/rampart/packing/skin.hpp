@@ -18,7 +18,10 @@ ConvexPolygon offset_inward(const ConvexPolygon& polygon, double t);
 // segments; their edge indices refer to the shrunk edges on the offset
 // lines (-1 where an edge vanished). Returns false (with `why`, naming
 // the cell and its inscribed radius) when the skin would collapse a cell.
+// min_edge (m) > 0: a shrunk cell's vertex closer than it to the previous
+// one is dropped (offsetting shortens the edges between obtuse corners by
+// more than the thickness; Box2D welds vertices closer than 2.5 mm).
 bool shrink_by_skin(const Packing& packing, double thickness, Packing* out,
-                    std::string* why);
+                    std::string* why, double min_edge = 0.0);
 
 }  // namespace rampart::packing
