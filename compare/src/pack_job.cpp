@@ -127,8 +127,8 @@ PackResult make_pack(const Case& c) {
   if (!pk::chamfer(p, c.get_double("packing.chamfer"), &cut, &why,
                    tessellation.min_edge))
     throw InputError("packing." + why, "packing.chamfer");
-  if (!pk::shrink_by_skin(cut, c.get_double("packing.skin"), &out.packing,
-                          &why, tessellation.min_edge))
+  if (!pk::shrink_by_skin(cut, c.get_double("packing.skin"), &out.packing, &why,
+                          tessellation.min_edge))
     throw InputError("packing." + why, "packing.skin");
 
   nlohmann::json s = describe(out.packing);

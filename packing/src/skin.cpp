@@ -1,7 +1,6 @@
 #include "rampart/packing/skin.hpp"
 
 #include <algorithm>
-
 #include <cmath>
 #include <sstream>
 
@@ -42,8 +41,8 @@ ConvexPolygon offset_inward(const ConvexPolygon& polygon, double t) {
   return result;
 }
 
-bool shrink_by_skin(const Packing& in, double t, Packing* out,
-                    std::string* why, double min_edge) {
+bool shrink_by_skin(const Packing& in, double t, Packing* out, std::string* why,
+                    double min_edge) {
   if (!(t >= 0.0) || !std::isfinite(t)) {
     std::ostringstream m;
     m << "skin = " << t << ": must be a finite thickness >= 0";
@@ -56,10 +55,9 @@ bool shrink_by_skin(const Packing& in, double t, Packing* out,
   for (std::size_t i = 0; i < in.cells.size(); ++i) {
     // Vertices closer than this would be merged by any consumer; a cell
     // whose inscribed radius is barely above t would shrink to a sliver.
-    ConvexPolygon s =
-        offset_inward(in.cells[i], t)
-            .without_near_duplicates(
-                std::max(1e-9 * std::sqrt(in.cells[i].area()), min_edge));
+    ConvexPolygon s = offset_inward(in.cells[i], t)
+                          .without_near_duplicates(std::max(
+                              1e-9 * std::sqrt(in.cells[i].area()), min_edge));
     if (s.size() < 3) {
       std::ostringstream m;
       m << "skin = " << t << ": would collapse cell " << i
