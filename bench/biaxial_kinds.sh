@@ -7,8 +7,9 @@
 #   bench/biaxial_kinds.sh [OUT_DIR] [WIDTH_PARTICLES] [JOBS]
 #
 # Defaults: out/biaxial_kinds, scaling ratio 20, 2 parallel runs. At 20 the
-# strength set takes about an hour on one core; 40 (the cases' own value)
-# takes about eight times longer.
+# strength set took about an hour and a half on one core (beside other
+# work); 40 (the cases' own value) has four times the particles and twice
+# the steps, so about eight times longer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/biaxial_kinds}
