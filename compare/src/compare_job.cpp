@@ -476,6 +476,15 @@ json run_compare_job(const Case& input, const fs::path& dir,
             format_number(dh);
         write_particle_map(sn, mo, dir / stem);
         maps.push_back(std::string(stem) + ".png");
+        ParticleMapOptions mc;
+        mc.particle_size = particle_size;
+        mc.colour = ParticleColour::kContactNumber;
+        mc.arrows = false;
+        mc.title = "contact number (white 0, dark green 6 or more); d/H = " +
+                   format_number(dh);
+        std::snprintf(stem, sizeof stem, "contacts_dH_%g", dh);
+        write_particle_map(sn, mc, dir / stem);
+        maps.push_back(std::string(stem) + ".png");
         if (nearest < 0 ||
             std::abs(dh - 0.02) <
                 std::abs(snaps["snapshots"][nearest]["d_over_H"].get<double>() -

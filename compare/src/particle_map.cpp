@@ -73,10 +73,29 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
     scale = rot[k];
   }
   const double r = 0.5 * o.particle_size * f.scale;
+  // Contact numbers: contacts with a positive normal force, per particle
+  // (boundaries included, counted once per body pair by the recorder).
+  std::map<int, int> contacts;
+  if (o.colour == ParticleColour::kContactNumber)
+    for (const json& c : snap["contacts"]) {
+      if (!(c["normal_force"].get<double>() > 0)) continue;
+      for (const char* side : {"a", "b"}) {
+        const int id = c[side].get<int>();
+        if (id >= 0) ++contacts[id];
+      }
+    }
   for (const json& p : snap["particles"]) {
     const double x = f.X(p["position"][0].get<double>()),
                  y = f.Y(p["position"][1].get<double>());
-    spin_colour(cr, scale > 0 ? p["rotation"].get<double>() / scale : 0.0);
+    if (o.colour == ParticleColour::kContactNumber) {
+      const auto it = contacts.find(p["id"].get<int>());
+      const double level =
+          std::min(1.0, (it == contacts.end() ? 0 : it->second) / 6.0);
+      cairo_set_source_rgb(cr, 1.0 - 0.9 * level, 1.0 - 0.5 * level,
+                           1.0 - 0.9 * level);
+    } else {
+      spin_colour(cr, scale > 0 ? p["rotation"].get<double>() / scale : 0.0);
+    }
     cairo_arc(cr, x, y, r, 0, 2 * M_PI);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);

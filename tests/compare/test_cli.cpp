@@ -489,7 +489,8 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
         "K_vs_dH.svg", "report.html", "case.resolved.toml",
         "dem/seed_1/summary.json", "dem/seed_2/summary.json",
         "dlo/phi_crit_delta_mobilised/mechanism.svg", "mechanism_overlay.png",
-        "mechanism_overlay.pdf", "mechanism_overlay.svg", "map_dH_0.02.png"})
+        "mechanism_overlay.pdf", "mechanism_overlay.svg", "map_dH_0.02.png",
+        "contacts_dH_0.02.png"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   const auto s = read_json(d / "summary.json");
   EXPECT_EQ(s["dem"]["seeds"], 2);

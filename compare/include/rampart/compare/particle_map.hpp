@@ -13,10 +13,17 @@
 
 namespace rampart::compare {
 
+enum class ParticleColour {
+  kRotation,       // accumulated rotation, diverging blue-white-red
+  kContactNumber,  // distinct particle and boundary neighbours pressing
+                   // on it, white (0) to dark green (>= 6)
+};
+
 struct ParticleMapOptions {
   double particle_size = 1.0;  // m, disc diameter drawn
-  bool arrows = true;          // total displacement since the wall started
-  bool force_chains = false;   // particle-particle normal forces
+  ParticleColour colour = ParticleColour::kRotation;
+  bool arrows = true;         // total displacement since the wall started
+  bool force_chains = false;  // particle-particle normal forces
   // DLO mechanism.json (lines with "a", "b", "shear", "normal"); null: none.
   nlohmann::json mechanism;
   // Rankine rupture line from (0, toe_y) at this angle from horizontal
