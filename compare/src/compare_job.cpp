@@ -452,6 +452,8 @@ json run_compare_job(const Case& input, const fs::path& dir,
   // snapshot nearest d/H = 2 %).
   std::string overlay_svg;
   json maps = json::array();
+  json rupture;
+  double rupture_angle = NAN;
   {
     std::ifstream in(seed_dirs[0] / "snapshots.json");
     const json snaps = in ? json::parse(in) : json();
@@ -501,9 +503,19 @@ json run_compare_job(const Case& input, const fs::path& dir,
       mo.rankine_angle_deg =
           passive ? 45.0 - 0.5 * phi_crit : 45.0 + 0.5 * phi_crit;
       mo.toe_y = toe;
+      if (passive) {
+        rupture_angle = measured_rupture_angle_deg(
+            sn, sn["d_over_H"].get<double>() * H0, toe, particle_size);
+        if (std::isfinite(rupture_angle)) mo.measured_angle_deg = rupture_angle;
+      }
+      rupture = {{"d_over_H", sn["d_over_H"]},
+                 {"measured_angle_deg",
+                  std::isfinite(rupture_angle) ? json(rupture_angle) : json()},
+                 {"rankine_angle_deg", mo.rankine_angle_deg}};
       mo.title = "DEM rotation at d/H = " +
                  format_number(sn["d_over_H"].get<double>()) +
-                 "; DLO slip lines (green, phi_crit); Rankine line (orange)";
+                 "; DLO slip lines (green, phi_crit); Rankine line (orange "
+                 "dashed); measured rupture line (purple)";
       overlay_svg = write_particle_map(sn, mo, dir / "mechanism_overlay");
       maps.push_back("mechanism_overlay.png");
     }
@@ -520,6 +532,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
                   {"dlo_failures", dlo_failures},
                   {"figures", {"K_vs_dH.png", "K_vs_dH.pdf", "K_vs_dH.svg"}},
                   {"maps", maps},
+                  {"rupture_surface", rupture},
                   {"rampart_version", kVersion},
                   {"case", c.to_json()}};
   write_file_atomic(dir / "comparison.csv", csv);

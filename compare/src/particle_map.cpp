@@ -181,6 +181,15 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
       cairo_stroke(cr);
     }
   }
+  if (o.measured_angle_deg > 0) {
+    const double a = o.measured_angle_deg * M_PI / 180.0;
+    const double L = (f.x1 - f.x0) * 2;
+    cairo_set_source_rgb(cr, 0.75, 0.0, 0.75);
+    cairo_set_line_width(cr, 1.5);
+    cairo_move_to(cr, f.X(0), f.Y(o.toe_y));
+    cairo_line_to(cr, f.X(L * std::cos(a)), f.Y(o.toe_y + L * std::sin(a)));
+    cairo_stroke(cr);
+  }
   if (o.rankine_angle_deg > 0) {
     const double a = o.rankine_angle_deg * M_PI / 180.0;
     const double L = (f.x1 - f.x0) * 2;
@@ -239,6 +248,30 @@ std::string render(const json& snap, const ParticleMapOptions& o,
 }
 
 }  // namespace
+
+double measured_rupture_angle_deg(const json& snap, double wall_displacement,
+                                  double toe_y, double d) {
+  std::map<long, double> lowest;  // column -> lowest moving centre
+  for (const json& p : snap.at("particles")) {
+    const double m = std::hypot(p["displacement"][0].get<double>(),
+                                p["displacement"][1].get<double>());
+    if (!(m > 0.5 * wall_displacement)) continue;
+    const double x = p["position"][0].get<double>(),
+                 y = p["position"][1].get<double>();
+    if (x <= 0 || y < toe_y) continue;
+    const long col = static_cast<long>(std::floor(x / d));
+    const auto it = lowest.find(col);
+    if (it == lowest.end() || y < it->second) lowest[col] = y;
+  }
+  double sxy = 0, sxx = 0;
+  for (const auto& [col, y] : lowest) {
+    const double x = (col + 0.5) * d;
+    sxy += x * (y - toe_y);
+    sxx += x * x;
+  }
+  if (!(sxx > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return std::atan(sxy / sxx) * 180.0 / M_PI;
+}
 
 std::string write_particle_map(const json& snapshot,
                                const ParticleMapOptions& options,

@@ -154,6 +154,13 @@ std::string report_html(const json& s, const std::string& k_svg,
        "near d/H = 2 %, with the Rankine rupture line from the wall toe "
        "(orange, 45° ∓ φ_crit/2).</p>\n" +
        inline_svg(mechanism_svg) + "\n";
+  if (s.contains("rupture_surface") && s["rupture_surface"].is_object())
+    h += "<p>Rupture surface at d/H = " +
+         num(s["rupture_surface"]["d_over_H"], "%.3f") + ": measured " +
+         num(s["rupture_surface"]["measured_angle_deg"], "%.1f") +
+         "° from horizontal (purple; base of the particles that moved more "
+         "than half the wall), Rankine " +
+         num(s["rupture_surface"]["rankine_angle_deg"], "%.1f") + "°.</p>\n";
 
   h += "<h2>Design check (EN 1997-1, Design Approach 1)</h2>\n";
   if (s["design_check"].empty()) {

@@ -511,6 +511,13 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   EXPECT_EQ(s["design_check"].size(), 2u);
   EXPECT_GT(inked_pixels(d / "K_vs_dH.png"), 1000);
   EXPECT_GT(inked_pixels(d / "mechanism_overlay.png"), 10000);
+  // A passive wedge's base rises from the toe at a finite angle (Rankine:
+  // 45 - phi/2, between 20 and 45 deg for any phi); the measurement at
+  // d/H = 2 % of a 6-size backfill is coarse, so only its range is held.
+  const auto& rs = s["rupture_surface"];
+  ASSERT_TRUE(rs["measured_angle_deg"].is_number()) << rs.dump();
+  EXPECT_GT(rs["measured_angle_deg"].get<double>(), 5.0);
+  EXPECT_LT(rs["measured_angle_deg"].get<double>(), 70.0);
 
   // The report opens in headless Chromium and is not blank.
   const fs::path shot = d / "report_screenshot.png";

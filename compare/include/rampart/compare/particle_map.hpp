@@ -30,8 +30,20 @@ struct ParticleMapOptions {
   // (deg; 45 - phi/2 passive, 45 + phi/2 active); <= 0: none.
   double rankine_angle_deg = 0.0;
   double toe_y = 0.0;
+  // The measured rupture line from the same toe (deg; <= 0: none).
+  double measured_angle_deg = 0.0;
   std::string title;
 };
+
+// Angle from horizontal (deg) of the rupture surface of a passive wall
+// snapshot, measured from the particles' displacements: in each column one
+// particle size wide, the lowest particle that has moved by more than half
+// the wall's displacement `wall_displacement` marks the base of the moving
+// wedge; the line through the wall toe (0, toe_y) fitted to those points
+// by least squares gives the angle. NaN when nothing moved.
+double measured_rupture_angle_deg(const nlohmann::json& snapshot,
+                                  double wall_displacement, double toe_y,
+                                  double particle_size);
 
 // Writes STEM.png, STEM.pdf, STEM.svg for one snapshot (an element of
 // snapshots.json's "snapshots"). Returns the SVG text.
