@@ -11,6 +11,7 @@
 
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/small_strain_fit.hpp"
+#include "rampart/compare/statistics.hpp"
 #include "rampart/version.hpp"
 
 namespace rampart::compare {
@@ -41,34 +42,14 @@ double number_at(const json& j, const char* key, const fs::path& dir) {
   return j[key].get<double>();
 }
 
-// Mean and sample standard deviation (NaN for fewer than two values).
-struct Spread {
-  double mean = NAN;
-  double sd = NAN;
-  int n = 0;
-};
-
-Spread spread_of(const std::vector<double>& v) {
-  Spread s;
-  s.n = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  s.mean = sum / s.n;
-  if (s.n < 2) return s;
-  double ss = 0.0;
-  for (double x : v) ss += (x - s.mean) * (x - s.mean);
-  s.sd = std::sqrt(ss / (s.n - 1));
-  return s;
-}
-
-json spread_json(const Spread& s) {
+// Replicates' mean and sample standard deviation (NaN sd for one run).
+json spread_json(const MeanInterval& s) {
   auto value = [](double x) { return std::isfinite(x) ? json(x) : json(); };
   return {{"mean", value(s.mean)}, {"sd", value(s.sd)}, {"n", s.n}};
 }
 
 // "mean ± sd", "mean" for one run, "–" for none.
-std::string spread_text(const Spread& s, const char* format) {
+std::string spread_text(const MeanInterval& s, const char* format) {
   if (s.n == 0) return "–";
   std::string t = number_text(s.mean, format);
   if (s.n > 1) t += " ± " + number_text(s.sd, format);
@@ -277,10 +258,10 @@ json run_biaxial_study(const std::vector<fs::path>& dirs, const fs::path& out) {
         mc.push_back(r->coordination_crit);
       }
     }
-    const Spread s_pk = spread_of(pk), s_cr = spread_of(cr),
-                 s_e0 = spread_of(e0), s_m0 = spread_of(m0),
-                 s_mc = spread_of(mc), s_g0 = spread_of(g0);
-    auto cells = [](const Spread& s) {
+    const MeanInterval s_pk = mean_interval(pk), s_cr = mean_interval(cr),
+                       s_e0 = mean_interval(e0), s_m0 = mean_interval(m0),
+                       s_mc = mean_interval(mc), s_g0 = mean_interval(g0);
+    auto cells = [](const MeanInterval& s) {
       auto f = [](double x) {
         return std::isfinite(x) ? format_number(x) : std::string();
       };
