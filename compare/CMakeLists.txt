@@ -16,6 +16,7 @@ add_library(rampart_compare STATIC
   src/statistics.cpp
   src/design_check.cpp
   src/strength_source.cpp
+  src/cairo_render.cpp
   src/plot.cpp
   src/worker_pool.cpp
   src/report.cpp

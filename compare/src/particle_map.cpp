@@ -1,7 +1,5 @@
 #include "rampart/compare/particle_map.hpp"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -10,7 +8,7 @@
 #include <map>
 #include <vector>
 
-#include "rampart/compare/output.hpp"
+#include "cairo_render.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -210,43 +208,6 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
   cairo_show_text(cr, o.title.c_str());
 }
 
-cairo_status_t append(void* closure, const unsigned char* data,
-                      unsigned int length) {
-  static_cast<std::string*>(closure)->append(
-      reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-std::string render(const json& snap, const ParticleMapOptions& o,
-                   const Frame& f, const char* kind) {
-  std::string out;
-  cairo_surface_t* s = nullptr;
-  const std::string k = kind;
-  if (k == "svg")
-    s = cairo_svg_surface_create_for_stream(append, &out, f.width(),
-                                            f.height());
-  else if (k == "pdf")
-    s = cairo_pdf_surface_create_for_stream(append, &out, f.width(),
-                                            f.height());
-  else
-    s = cairo_image_surface_create(CAIRO_FORMAT_RGB24,
-                                   static_cast<int>(std::ceil(f.width())),
-                                   static_cast<int>(std::ceil(f.height())));
-  cairo_t* cr = cairo_create(s);
-  draw(snap, o, f, cr);
-  cairo_destroy(cr);
-  cairo_status_t st = CAIRO_STATUS_SUCCESS;
-  if (k == "png")
-    st = cairo_surface_write_to_png_stream(s, append, &out);
-  else
-    cairo_surface_finish(s);
-  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw OutputError(std::string("cairo: ") + cairo_status_to_string(st));
-  return out;
-}
-
 }  // namespace
 
 double measured_rupture_angle_deg(const json& snap, double wall_displacement,
@@ -277,12 +238,9 @@ std::string write_particle_map(const json& snapshot,
                                const ParticleMapOptions& options,
                                const std::filesystem::path& stem) {
   const Frame f = frame_of(snapshot, options.particle_size);
-  const std::string base = stem.string();
-  write_file_atomic(base + ".png", render(snapshot, options, f, "png"));
-  write_file_atomic(base + ".pdf", render(snapshot, options, f, "pdf"));
-  std::string svg = render(snapshot, options, f, "svg");
-  write_file_atomic(base + ".svg", svg);
-  return svg;
+  return write_cairo_figure(stem, f.width(), f.height(), [&](cairo_t* cr) {
+    draw(snapshot, options, f, cr);
+  });
 }
 
 }  // namespace rampart::compare

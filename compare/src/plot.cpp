@@ -1,7 +1,5 @@
 #include "rampart/compare/plot.hpp"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -9,7 +7,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "rampart/compare/output.hpp"
+#include "cairo_render.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -218,56 +216,16 @@ void draw(const Plot& p, cairo_t* cr) {
   }
 }
 
-cairo_status_t append(void* closure, const unsigned char* data,
-                      unsigned int length) {
-  static_cast<std::string*>(closure)->append(
-      reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-// Renders into a string through a stream surface of the given kind.
-std::string render(const Plot& p, const char* kind) {
-  std::string out;
-  cairo_surface_t* s = nullptr;
-  if (std::string(kind) == "svg")
-    s = cairo_svg_surface_create_for_stream(append, &out, p.width, p.height);
-  else
-    s = cairo_pdf_surface_create_for_stream(append, &out, p.width, p.height);
-  cairo_t* cr = cairo_create(s);
-  draw(p, cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(s);
-  const cairo_status_t st = cairo_surface_status(s);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw OutputError(std::string("cairo: ") + cairo_status_to_string(st));
-  return out;
-}
-
-std::string render_png(const Plot& p) {
-  cairo_surface_t* s =
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(p.width),
-                                 static_cast<int>(p.height));
-  cairo_t* cr = cairo_create(s);
-  draw(p, cr);
-  cairo_destroy(cr);
-  std::string out;
-  const cairo_status_t st = cairo_surface_write_to_png_stream(s, append, &out);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw OutputError(std::string("cairo: ") + cairo_status_to_string(st));
-  return out;
-}
-
 }  // namespace
 
-std::string plot_svg(const Plot& plot) { return render(plot, "svg"); }
+std::string plot_svg(const Plot& plot) {
+  return render_cairo("svg", plot.width, plot.height,
+                      [&](cairo_t* cr) { draw(plot, cr); });
+}
 
 void write_plot(const Plot& plot, const std::filesystem::path& stem) {
-  const std::string base = stem.string();
-  write_file_atomic(base + ".png", render_png(plot));
-  write_file_atomic(base + ".pdf", render(plot, "pdf"));
-  write_file_atomic(base + ".svg", render(plot, "svg"));
+  write_cairo_figure(stem, plot.width, plot.height,
+                     [&](cairo_t* cr) { draw(plot, cr); });
 }
 
 }  // namespace rampart::compare
