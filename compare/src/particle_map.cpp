@@ -47,6 +47,15 @@ Frame frame_of(const json& snap, double d) {
   return {x0, y0, x1, y1, scale, 20};
 }
 
+// The value below which 95 % of `v` lie (0 for an empty list): colour and
+// arrow scales, so a few flung particles do not wash out the rest.
+double percentile95(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t k = (v.size() - 1) * 95 / 100;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
 void spin_colour(cairo_t* cr, double s) {
   s = std::clamp(s, -1.0, 1.0);
   const double fade = 1.0 - std::abs(s);
@@ -63,13 +72,7 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
   std::vector<double> rot;
   for (const json& p : snap["particles"])
     rot.push_back(std::abs(p["rotation"].get<double>()));
-  double scale = 0;
-  if (!rot.empty()) {
-    const std::size_t k = (rot.size() - 1) * 95 / 100;
-    std::nth_element(rot.begin(), rot.begin() + static_cast<long>(k),
-                     rot.end());
-    scale = rot[k];
-  }
+  const double scale = percentile95(std::move(rot));
   const double r = 0.5 * o.particle_size * f.scale;
   // Contact numbers: contacts with a positive normal force, per particle
   // (boundaries included, counted once per body pair by the recorder).
@@ -133,13 +136,7 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
     for (const json& p : snap["particles"])
       mag.push_back(std::hypot(p["displacement"][0].get<double>(),
                                p["displacement"][1].get<double>()));
-    double m95 = 0;
-    if (!mag.empty()) {
-      const std::size_t k = (mag.size() - 1) * 95 / 100;
-      std::nth_element(mag.begin(), mag.begin() + static_cast<long>(k),
-                       mag.end());
-      m95 = mag[k];
-    }
+    const double m95 = percentile95(std::move(mag));
     if (m95 > 0) {
       const double len = 1.5 * o.particle_size / m95;  // metres per metre
       cairo_set_source_rgb(cr, 0, 0, 0);
