@@ -9,8 +9,9 @@
 namespace rampart::compare {
 namespace {
 
-nlohmann::json biaxial_inputs(const Case& c) {
-  const nlohmann::json all = biaxial_case_for(c).to_json();
+// The sections of a resolved case (its JSON form) a biaxial run reads;
+// throws nlohmann::json::exception when one is missing.
+nlohmann::json biaxial_inputs(const nlohmann::json& all) {
   nlohmann::json in;
   in["scene"]["seed"] = all.at("scene").at("seed");
   for (const char* table : {"particles", "packing", "dem", "biaxial"})
@@ -29,7 +30,7 @@ Case biaxial_case_for(const Case& c) {
 
 std::string biaxial_content_hash(const Case& c) {
   // nlohmann::json objects keep their keys sorted, so dump() is canonical.
-  const std::string text = biaxial_inputs(c).dump();
+  const std::string text = biaxial_inputs(c.to_json()).dump();
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : text) {
     h ^= ch;
@@ -51,13 +52,7 @@ nlohmann::json cached_biaxial_summary(const Case& c,
       nlohmann::json s = nlohmann::json::parse(in);
       // The same inputs, not just the same hash.
       if (s.value("scene", "") == "biaxial" && s.contains("case")) {
-        const nlohmann::json mine = biaxial_inputs(c);
-        nlohmann::json theirs;
-        theirs["scene"]["seed"] = s["case"]["scene"]["seed"];
-        for (const char* table : {"particles", "packing", "dem", "biaxial"})
-          theirs[table] = s["case"][table];
-        theirs["output"]["interval"] = s["case"]["output"]["interval"];
-        if (mine == theirs) {
+        if (biaxial_inputs(c.to_json()) == biaxial_inputs(s["case"])) {
           if (reused) *reused = true;
           return s;
         }
