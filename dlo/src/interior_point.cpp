@@ -251,17 +251,17 @@ Residuals model_residuals(const LpModel& model, const Csc& a,
                           const std::vector<double>& y,
                           const std::vector<double>& z) {
   Residuals r;
-  std::vector<double> ax, aty, abs_x(x.size()), terms;
+  std::vector<double> ax, aty;
   a.times(x, &ax);
   a.transpose_times(y, &aty);
   // The primal residual is relative to the size of the terms each row
   // sums as well as to b: in a statically indeterminate block assembly
   // the forces in a row can be thousands of times its load, and a
   // residual at rounding level of those forces is as good as it gets.
-  for (std::size_t j = 0; j < x.size(); ++j) abs_x[j] = std::abs(x[j]);
-  Csc abs_a = a;
-  for (double& v : abs_a.val) v = std::abs(v);
-  abs_a.times(abs_x, &terms);
+  std::vector<double> terms(static_cast<std::size_t>(a.rows), 0.0);
+  for (int j = 0; j < a.cols; ++j)
+    for (int k = a.start[j]; k < a.start[j + 1]; ++k)
+      terms[a.row[k]] += std::abs(a.val[k] * x[j]);
   for (int i = 0; i < a.rows; ++i)
     r.primal = std::max(r.primal, std::abs(ax[i] - model.rhs[i]));
   for (int j = 0; j < a.cols; ++j)
