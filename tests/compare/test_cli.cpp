@@ -476,13 +476,15 @@ long inked_pixels(const fs::path& png) {
 }
 
 TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
-  const fs::path d = fresh_dir("compare");
-  const CliRun r = rampart(
+  // The default case, shrunk.
+  const std::string quick =
       "compare --case " + std::string(RAMPART_SOURCE_DIR) +
       "/cases/compare.toml --set wall.height_particles=6 --set "
       "wall.travel=0.03 --set biaxial.width_particles=6 --set "
-      "biaxial.axial_strain_limit=0.02 --set dlo.nodes=300 --seeds 2 --out " +
-      d.string() + " --json");
+      "biaxial.axial_strain_limit=0.02 --set dlo.nodes=300";
+  const fs::path d = fresh_dir("compare");
+  const CliRun r =
+      rampart(quick + " --seeds 2 --out " + d.string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* f :
        {"summary.json", "comparison.csv", "K_vs_dH.png", "K_vs_dH.pdf",
@@ -532,12 +534,9 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
 
   // A second run finds the biaxial test in its cache.
   const fs::path d2 = fresh_dir("compare_again");
-  const CliRun again = rampart(
-      "compare --case " + std::string(RAMPART_SOURCE_DIR) +
-      "/cases/compare.toml --set wall.height_particles=6 --set "
-      "wall.travel=0.03 --set biaxial.width_particles=6 --set "
-      "biaxial.axial_strain_limit=0.02 --set dlo.nodes=300 --seeds 1 --cache " +
-      (d / "cache").string() + " --out " + d2.string());
+  const CliRun again =
+      rampart(quick + " --seeds 1 --cache " + (d / "cache").string() +
+              " --out " + d2.string());
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_TRUE(read_json(d2 / "summary.json")["strength"]["reused"].get<bool>());
 

@@ -45,6 +45,17 @@ Vec2 rotated(Vec2 a, double angle) {
           a.x * std::sin(angle) + a.y * std::cos(angle)};
 }
 
+BlockInterface interface(int a, int b, Vec2 p, Vec2 q, Vec2 normal, double mu) {
+  BlockInterface f;
+  f.a = a;
+  f.b = b;
+  f.p = p;
+  f.q = q;
+  f.normal = normal;
+  f.friction = mu;
+  return f;
+}
+
 BlockResult solve_with(const BlockProblem& p, const char* solver) {
   BlockSolveOptions o;
   o.solver = solver;
@@ -131,14 +142,7 @@ TEST(Blocks, TwoBlockWedgeAgainstAWallEqualsTheCoulombWedge) {
   p.blocks.push_back(polygon({P, B, Q}));
   const Vec2 base_normal{-std::sin(theta), std::cos(theta)};
   auto add = [&](int a, int b, Vec2 from, Vec2 to, Vec2 n, double mu) {
-    BlockInterface f;
-    f.a = a;
-    f.b = b;
-    f.p = from;
-    f.q = to;
-    f.normal = n;
-    f.friction = mu;
-    p.interfaces.push_back(f);
+    p.interfaces.push_back(interface(a, b, from, to, n, mu));
   };
   add(0, kGroundBody, O, P, base_normal, kMu);
   add(1, kGroundBody, P, B, base_normal, kMu);
@@ -179,14 +183,7 @@ BlockProblem brick_wall(double mu) {
           polygon({{s.x0, y0}, {s.x1, y0}, {s.x1, y1}, {s.x0, y1}}));
     }
   auto add = [&](int a, int b, Vec2 from, Vec2 to, Vec2 n) {
-    BlockInterface f;
-    f.a = a;
-    f.b = b;
-    f.p = from;
-    f.q = to;
-    f.normal = n;
-    f.friction = mu;
-    p.interfaces.push_back(f);
+    p.interfaces.push_back(interface(a, b, from, to, n, mu));
   };
   for (std::size_t c = 0; c < courses.size(); ++c) {
     const double y0 = static_cast<double>(c);
