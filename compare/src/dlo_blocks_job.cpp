@@ -6,6 +6,7 @@
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/voronoi_backfill.hpp"
 #include "rampart/dlo/block_mechanism.hpp"
+#include "rampart/packing/chamfer.hpp"
 #include "rampart/packing/packing_io.hpp"
 #include "rampart/version.hpp"
 
@@ -105,7 +106,7 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
       {"raise", g.raise},
       {"particle_size", g.particle_size},
       {"bulk_unit_weight", g.bulk_unit_weight},
-      {"void_ratio", pk.domain.area() / pk.cell_area_sum() - 1.0},
+      {"void_ratio", packing::void_ratio(pk)},
       {"chamfer", pk.chamfer},
       {"skin", pk.skin},
       {"solver", so.solver},
