@@ -21,7 +21,10 @@ add_library(rampart_compare STATIC
   src/worker_pool.cpp
   src/report.cpp
   src/compare_job.cpp
+  src/friction_series.cpp
   src/particle_map.cpp
+  src/map_frame.cpp
+  src/field_maps.cpp
 )
 target_include_directories(rampart_compare
   PUBLIC include ${CMAKE_BINARY_DIR}/generated

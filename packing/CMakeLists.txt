@@ -9,6 +9,7 @@ add_library(rampart_packing STATIC
   src/descriptors.cpp
   src/imc.cpp
   src/dynamic_delaunay.cpp
+  src/delaunay.cpp
   src/packing_io.cpp
 )
 target_include_directories(rampart_packing

@@ -18,6 +18,7 @@ rampart_test(test_packing packing
   packing/test_shapes_descriptors.cpp
   packing/test_imc.cpp
   packing/test_packing_io.cpp
+  packing/test_area_grid_delaunay.cpp
 )
 target_include_directories(test_packing PRIVATE ${CMAKE_SOURCE_DIR}/packing/src)
 
@@ -32,6 +33,7 @@ rampart_test(test_compare compare
   compare/test_earth_pressure.cpp
   compare/test_design_check.cpp
   compare/test_strength_source.cpp
+  compare/test_field_maps.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"

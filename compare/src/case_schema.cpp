@@ -130,9 +130,12 @@ std::vector<FieldSpec> build_schema() {
     text("compare.phi_source", "biaxial", one_of({"biaxial", "value"}), "where the friction angle for theory comes from"),
     real("compare.phi", 30.0, range(open(0), open(90)), "deg; used when phi_source = \"value\""),
     integer("compare.seeds", 1, at_least(1), "-; independent DEM backfills"),
+    reals("compare.wall_frictions", {}, in(0, 1), "-; further tan(delta_w) of the K - tan(delta) series (DEM seeds and DLO at phi_crit each); wall.friction is always in it"),
+    text("compare.conditions", "wall", one_of({"wall", "both"}), "wall: the series in wall.condition only; both: in conditions A and B"),
 
     real("output.interval", 0.001, above(0), "d/H (wall) or axial strain (biaxial) between series rows"),
     reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H (wall) or axial strain (biaxial) of each snapshot"),
+    real("output.void_ratio_cell", 2.0, in(0.25, 100), "particle sizes; side of the local void-ratio grid cells of a wall snapshot"),
   };
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "friction_series.hpp"
 #include "rampart/compare/characteristics.hpp"
 #include "rampart/compare/dem_biaxial_job.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
@@ -16,6 +17,7 @@
 #include "rampart/compare/dlo_blocks_job.hpp"
 #include "rampart/compare/dlo_job.hpp"
 #include "rampart/compare/earth_pressure.hpp"
+#include "rampart/compare/field_maps.hpp"
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/particle_map.hpp"
 #include "rampart/compare/plot.hpp"
@@ -33,6 +35,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 json read_json_file(const fs::path& p) {
   std::ifstream in(p);
@@ -97,6 +100,105 @@ std::string display_name(const std::string& method) {
   return "Rankine";
 }
 
+// One DEM wall configuration of the comparison: the case's own (condition,
+// wall friction) or a point of the K - tan(delta) series.
+struct WallConfig {
+  std::string condition;  // "A" | "B"
+  double wall_friction = 0;
+  std::vector<fs::path> seed_dirs;  // one run per seed
+};
+
+// The case's own configuration first (in DIR/dem; every figure but the
+// friction series comes from it), then the other wall frictions of
+// compare.wall_frictions and, with compare.conditions = "both", the other
+// condition (in DIR/friction_series/<condition>_tanw_<friction>).
+std::vector<WallConfig> wall_configurations(const Case& c, const fs::path& dir,
+                                            int seeds) {
+  const std::string own = c.get_string("wall.condition");
+  std::vector<std::string> conditions = {own};
+  if (c.get_string("compare.conditions") == "both")
+    conditions.push_back(own == "A" ? "B" : "A");
+  const double own_friction = c.get_double("wall.friction");
+  std::vector<double> frictions = c.get_doubles("compare.wall_frictions");
+  frictions.push_back(own_friction);
+  std::sort(frictions.begin(), frictions.end());
+  frictions.erase(std::unique(frictions.begin(), frictions.end()),
+                  frictions.end());
+  const std::int64_t seed0 = c.get_int("scene.seed");
+  auto seed_dirs = [&](const fs::path& base) {
+    std::vector<fs::path> out;
+    for (int i = 0; i < seeds; ++i)
+      out.push_back(base / ("seed_" + std::to_string(seed0 + i)));
+    return out;
+  };
+  std::vector<WallConfig> out = {{own, own_friction, seed_dirs(dir / "dem")}};
+  for (const std::string& condition : conditions)
+    for (double f : frictions)
+      if (condition != own || f != own_friction)
+        out.push_back({condition, f,
+                       seed_dirs(dir / "friction_series" /
+                                 (condition + "_tanw_" + format_number(f)))});
+  return out;
+}
+
+Case configuration_case(const Case& c, const WallConfig& w) {
+  Case out = c;
+  out.set("wall.condition", w.condition);
+  out.set("wall.friction", w.wall_friction);
+  return out;
+}
+
+// The DEM figures of one configuration over its seeds.
+struct DemStats {
+  MeanInterval k_peak, k_crit, k_half, delta_mob, dh_peak;
+  MeanInterval tan_delta_peak, tan_delta_crit;
+  double H0 = 0, W = 0, particle_size = 0, seconds = 0;
+  int particles = 0;
+  std::vector<std::map<std::string, std::vector<double>>> series;
+};
+
+DemStats read_dem_stats(const std::vector<fs::path>& seed_dirs) {
+  std::vector<double> k_peak, k_crit, k_half, delta_mob, h0, width, dh_peak,
+      tan_peak, tan_crit;
+  DemStats out;
+  for (const fs::path& d : seed_dirs) {
+    const json s = read_json_file(d / "summary.json");
+    k_peak.push_back(s.at("K_peak").get<double>());
+    k_crit.push_back(s.at("K_critical").get<double>());
+    if (s.at("K_at_0.5pct").is_number())
+      k_half.push_back(s.at("K_at_0.5pct").get<double>());
+    delta_mob.push_back(s.at("delta_mobilised_critical").get<double>());
+    tan_crit.push_back(std::tan(rad(delta_mob.back())));
+    h0.push_back(s.at("H0").get<double>());
+    width.push_back(s.at("W").get<double>());
+    dh_peak.push_back(s.at("d_over_H_at_peak").get<double>());
+    out.particle_size = s.at("particle_size").get<double>();
+    out.particles += s.at("particles").get<int>();
+    out.seconds += s.at("seconds").get<double>();
+    auto columns = read_columns(d / "series.csv",
+                                {"d_over_H", "K_mean", "P_mean", "T_mean"});
+    // The friction mobilised at the peak: T/P of the row of the largest
+    // interval-mean K.
+    const std::vector<double>& k = columns["K_mean"];
+    std::size_t at = 0;
+    for (std::size_t i = 1; i < k.size(); ++i)
+      if (std::isfinite(k[i]) && !(k[i] <= k[at])) at = i;
+    if (!k.empty() && columns["P_mean"][at] > 0)
+      tan_peak.push_back(columns["T_mean"][at] / columns["P_mean"][at]);
+    out.series.push_back(std::move(columns));
+  }
+  out.k_peak = mean_interval(k_peak);
+  out.k_crit = mean_interval(k_crit);
+  out.k_half = mean_interval(k_half);
+  out.delta_mob = mean_interval(delta_mob);
+  out.dh_peak = mean_interval(dh_peak);
+  out.tan_delta_peak = mean_interval(tan_peak);
+  out.tan_delta_crit = mean_interval(tan_crit);
+  out.H0 = mean_interval(h0).mean;
+  out.W = mean_interval(width).mean;
+  return out;
+}
+
 Colour colour(int k) {
   static const Colour palette[] = {{0.85, 0.37, 0.01}, {0.11, 0.62, 0.47},
                                    {0.46, 0.44, 0.70}, {0.91, 0.16, 0.54},
@@ -123,20 +225,26 @@ json run_compare_job(const Case& input, const fs::path& dir,
 
   // strength + dem, in parallel processes.
   std::vector<std::function<void()>> tasks;
-  if (from_biaxial)
+  std::vector<std::string> task_names;
+  if (from_biaxial) {
     tasks.push_back([&] { (void)cached_biaxial_summary(c, cache); });
-  const std::int64_t seed0 = c.get_int("scene.seed");
-  std::vector<fs::path> seed_dirs;
-  for (int i = 0; i < seeds; ++i) {
-    const std::int64_t seed = seed0 + i;
-    seed_dirs.push_back(dir / "dem" / ("seed_" + std::to_string(seed)));
-    tasks.push_back([&c, seed, d = seed_dirs.back()] {
-      Case w = c;
-      w.set("scene.kind", std::string("wall"));
-      w.set("scene.seed", seed);
-      (void)run_dem_wall_job(w, d);
-    });
+    task_names.push_back("biaxial test");
   }
+  const std::int64_t seed0 = c.get_int("scene.seed");
+  const std::vector<WallConfig> configs = wall_configurations(c, dir, seeds);
+  for (const WallConfig& config : configs)
+    for (int i = 0; i < seeds; ++i) {
+      const std::int64_t seed = seed0 + i;
+      tasks.push_back([w = configuration_case(c, config), seed,
+                       d = config.seed_dirs[i]]() mutable {
+        w.set("scene.kind", std::string("wall"));
+        w.set("scene.seed", seed);
+        (void)run_dem_wall_job(w, d);
+      });
+      task_names.push_back("DEM wall, " +
+                           fs::relative(config.seed_dirs[i], dir).string());
+    }
+  const std::vector<fs::path>& seed_dirs = configs[0].seed_dirs;
   // An in-situ packing is also a set of rigid blocks: the block analysis
   // of each seed's packing (the very cells its DEM wall starts from).
   const bool in_situ = c.get_string("particles.shape") == "voronoi" &&
@@ -152,21 +260,12 @@ json run_compare_job(const Case& input, const fs::path& dir,
         b.set("scene.seed", seed);
         (void)run_dlo_blocks_job(b, d);
       });
+      task_names.push_back("block analysis, " +
+                           block_dirs.back().filename().string());
     }
   const auto outcomes = run_in_processes(tasks, options.jobs);
-  const std::size_t first_seed = from_biaxial ? 1 : 0;
-  for (std::size_t k = 0; k < outcomes.size(); ++k) {
-    if (outcomes[k].exit_code == 0) continue;
-    if (from_biaxial && k == 0) throw_outcome("biaxial test", outcomes[k]);
-    if (k < first_seed + seed_dirs.size())
-      throw_outcome(
-          "DEM wall, " + seed_dirs[k - first_seed].filename().string(),
-          outcomes[k]);
-    throw_outcome(
-        "block analysis, " +
-            block_dirs[k - first_seed - seed_dirs.size()].filename().string(),
-        outcomes[k]);
-  }
+  for (std::size_t k = 0; k < outcomes.size(); ++k)
+    if (outcomes[k].exit_code != 0) throw_outcome(task_names[k], outcomes[k]);
 
   json strength;
   double phi_peak = c.get_double("compare.phi"), phi_crit = phi_peak;
@@ -191,42 +290,28 @@ json run_compare_job(const Case& input, const fs::path& dir,
                 {"phi_crit_deg", phi_crit}};
   }
 
-  // DEM statistics over the seeds.
-  std::vector<double> k_peak, k_crit, k_half, delta_mob, h0, width, dh_peak;
-  std::vector<std::map<std::string, std::vector<double>>> series;
-  double particle_size = 0, dem_seconds = 0;
-  int particles = 0;
-  for (const fs::path& d : seed_dirs) {
-    const json s = read_json_file(d / "summary.json");
-    k_peak.push_back(s.at("K_peak").get<double>());
-    k_crit.push_back(s.at("K_critical").get<double>());
-    if (s.at("K_at_0.5pct").is_number())
-      k_half.push_back(s.at("K_at_0.5pct").get<double>());
-    delta_mob.push_back(s.at("delta_mobilised_critical").get<double>());
-    h0.push_back(s.at("H0").get<double>());
-    width.push_back(s.at("W").get<double>());
-    dh_peak.push_back(s.at("d_over_H_at_peak").get<double>());
-    particle_size = s.at("particle_size").get<double>();
-    particles += s.at("particles").get<int>();
-    dem_seconds += s.at("seconds").get<double>();
-    series.push_back(read_columns(d / "series.csv", {"d_over_H", "K_mean"}));
-  }
-  const MeanInterval m_peak = mean_interval(k_peak),
-                     m_crit = mean_interval(k_crit),
-                     m_half = mean_interval(k_half),
-                     m_delta = mean_interval(delta_mob);
-  const double H0 = mean_interval(h0).mean, W = mean_interval(width).mean;
+  // DEM statistics over the seeds, per configuration.
+  std::vector<DemStats> stats;
+  for (const WallConfig& config : configs)
+    stats.push_back(read_dem_stats(config.seed_dirs));
+  const DemStats& own = stats[0];
+  const MeanInterval &m_peak = own.k_peak, &m_crit = own.k_crit,
+                     &m_half = own.k_half, &m_delta = own.delta_mob;
+  const double H0 = own.H0, W = own.W, particle_size = own.particle_size;
+  double dem_seconds = 0;
+  for (const DemStats& st : stats) dem_seconds += st.seconds;
   json dem_summary = {
       {"seeds", seeds},
       {"K_peak", interval_json(m_peak)},
       {"K_critical", interval_json(m_crit)},
       {"K_at_0.5pct", interval_json(m_half)},
       {"delta_mobilised_critical", interval_json(m_delta)},
-      {"d_over_H_at_peak", interval_json(mean_interval(dh_peak))},
+      {"d_over_H_at_peak", interval_json(own.dh_peak)},
       {"H0", H0},
       {"W", W},
       {"particle_size", particle_size},
-      {"particles_per_seed", particles / std::max(1, seeds)},
+      {"particles_per_seed", own.particles / std::max(1, seeds)},
+      {"configurations", configs.size()},
       {"seconds", dem_seconds}};
 
   // The (phi, delta) pairs every model is evaluated at.
@@ -245,21 +330,25 @@ json run_compare_job(const Case& input, const fs::path& dir,
   // The DLO lattice needs commensurate vertex coordinates: the DEM's
   // height and width are rounded to a quarter particle size.
   const double quarter = 0.25 * particle_size;
-  const double dlo_H = std::max(quarter, std::round(H0 / quarter) * quarter);
-  const double dlo_W = std::max(quarter, std::round(W / quarter) * quarter);
-  dem_summary["dlo_height"] = dlo_H;
-  dem_summary["dlo_width"] = dlo_W;
-  auto dlo_case = [&](double phi, double delta) {
-    Case d = c;
+  auto rounded = [&](double v) {
+    return std::max(quarter, std::round(v / quarter) * quarter);
+  };
+  dem_summary["dlo_height"] = rounded(H0);
+  dem_summary["dlo_width"] = rounded(W);
+  // The DLO of configuration k's geometry.
+  auto dlo_case_of = [&](std::size_t k, double phi, double delta) {
+    Case d = configuration_case(c, configs[k]);
     d.set("scene.kind", std::string("dlo-wall"));
     d.set("dlo.phi", phi);
     d.set("dlo.delta", std::min(delta, phi));
     d.set("dlo.base_phi", deg(std::atan(c.get_double("particles.friction"))));
-    d.set("dlo.height", dlo_H);
-    d.set("dlo.width", dlo_W);
-    if (wall.wall.condition == dem::WallCondition::kB)
-      d.set("dlo.raise", 5.0 * particle_size);
+    d.set("dlo.height", rounded(stats[k].H0));
+    d.set("dlo.width", rounded(stats[k].W));
+    if (configs[k].condition == "B") d.set("dlo.raise", 5.0 * particle_size);
     return d;
+  };
+  auto dlo_case = [&](double phi, double delta) {
+    return dlo_case_of(0, phi, delta);
   };
   std::vector<std::function<void()>> dlo_tasks;
   std::vector<fs::path> dlo_dirs;
@@ -270,16 +359,27 @@ json run_compare_job(const Case& input, const fs::path& dir,
       (void)run_dlo_wall_job(dlo_case(q.phi, q.delta), d);
     });
   }
+  // The friction series: each further configuration's DLO at phi_crit and
+  // its own mobilised delta (the case's own is pairs[0]).
+  for (std::size_t k = 1; k < configs.size(); ++k) {
+    dlo_dirs.push_back(configs[k].seed_dirs[0].parent_path() /
+                       "dlo_phi_crit_delta_mobilised");
+    const double delta = std::max(0.0, stats[k].delta_mob.mean);
+    dlo_tasks.push_back([&, k, delta, d = dlo_dirs.back()] {
+      (void)run_dlo_wall_job(dlo_case_of(k, phi_crit, delta), d);
+    });
+  }
   // A DLO that fails (e.g. numerically, at a very high phi) is recorded
   // in its row and the comparison goes on with the other models; invalid
   // input still stops it.
   const auto dlo_outcomes = run_in_processes(dlo_tasks, options.jobs);
   json dlo_failures = json::array();
   for (std::size_t k = 0; k < dlo_outcomes.size(); ++k) {
+    const std::string run = fs::relative(dlo_dirs[k], dir).string();
     if (dlo_outcomes[k].exit_code == 2)
-      throw_outcome("DLO " + dlo_dirs[k].filename().string(), dlo_outcomes[k]);
+      throw_outcome("DLO " + run, dlo_outcomes[k]);
     if (dlo_outcomes[k].exit_code != 0)
-      dlo_failures.push_back({{"run", dlo_dirs[k].filename().string()},
+      dlo_failures.push_back({{"run", run},
                               {"exit_code", dlo_outcomes[k].exit_code},
                               {"message", dlo_outcomes[k].message}});
   }
@@ -336,6 +436,31 @@ json run_compare_job(const Case& input, const fs::path& dir,
             {display_name(method) + (k == 0 ? "|φ_crit" : "|φ_peak"), K});
     }
   }
+
+  // The K - tan(delta) series over the configurations.
+  std::vector<FrictionSeriesPoint> friction_points;
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    const std::size_t run = k == 0 ? 0 : pairs.size() + k - 1;
+    FrictionSeriesPoint p;
+    p.condition = configs[k].condition;
+    p.wall_friction = configs[k].wall_friction;
+    p.k_peak = stats[k].k_peak;
+    p.tan_delta_peak = stats[k].tan_delta_peak;
+    p.k_critical = stats[k].k_crit;
+    p.tan_delta_critical = stats[k].tan_delta_crit;
+    p.dlo_K = dlo_outcomes[run].exit_code == 0
+                  ? read_json_file(dlo_dirs[run] / "summary.json")
+                        .at("K")
+                        .get<double>()
+                  : NAN;
+    friction_points.push_back(std::move(p));
+  }
+  const Plot k_tan_plot =
+      k_vs_tan_delta_plot(friction_points, phi_crit, passive);
+  const Plot delta_plot =
+      delta_vs_wall_friction_plot(friction_points, phi_crit);
+  write_plot(k_tan_plot, dir / "K_vs_tan_delta");
+  write_plot(delta_plot, dir / "delta_vs_delta_w");
 
   json blocks;
   if (in_situ) {
@@ -406,11 +531,12 @@ json run_compare_job(const Case& input, const fs::path& dir,
                dem::wall_condition_name(wall.wall.condition);
   plot.x_label = "wall displacement d/H";
   plot.y_label = "K = 2P / (gamma H^2)";
-  for (std::size_t i = 0; i < series.size(); ++i) {
+  for (std::size_t i = 0; i < own.series.size(); ++i) {
+    auto columns = own.series[i];
     PlotSeries s;
     s.label = i == 0 ? "DEM (each seed)" : "";
-    s.x = series[i]["d_over_H"];
-    s.y = series[i]["K_mean"];
+    s.x = columns["d_over_H"];
+    s.y = columns["K_mean"];
     s.colour = {0.25, 0.25, 0.25};
     s.width = 1.0;
     plot.series.push_back(std::move(s));
@@ -444,7 +570,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
   }
   plot.marks.push_back({"d/H = 0.5 %", 0.005, {0.6, 0.0, 0.0}});
   plot.points.push_back(
-      {"peak", mean_interval(dh_peak).mean, m_peak.mean, {0.8, 0.1, 0.1}});
+      {"peak", own.dh_peak.mean, m_peak.mean, {0.8, 0.1, 0.1}});
   write_plot(plot, dir / "K_vs_dH");
 
   // Particle maps of the first seed at its snapshots, and the mechanism
@@ -452,6 +578,9 @@ json run_compare_job(const Case& input, const fs::path& dir,
   // snapshot nearest d/H = 2 %).
   std::string overlay_svg;
   json maps = json::array();
+  // Per snapshot: the void-ratio and the volumetric-strain map.
+  std::vector<std::pair<std::string, std::string>> field_svgs;
+  int map_snapshot = -1;
   json rupture;
   double rupture_angle = NAN;
   {
@@ -464,6 +593,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
                            : 0.0;
     int nearest = -1;
     if (snaps.contains("snapshots")) {
+      field_svgs.resize(snaps["snapshots"].size());
       for (std::size_t i = 0; i < snaps["snapshots"].size(); ++i) {
         const json& sn = snaps["snapshots"][i];
         const double dh = sn["d_over_H"].get<double>();
@@ -487,6 +617,15 @@ json run_compare_job(const Case& input, const fs::path& dir,
         std::snprintf(stem, sizeof stem, "contacts_dH_%g", dh);
         write_particle_map(sn, mc, dir / stem);
         maps.push_back(std::string(stem) + ".png");
+        FieldMapOptions fo;
+        fo.particle_size = particle_size;
+        fo.time_step = c.get_double("dem.dt");
+        std::snprintf(stem, sizeof stem, "void_ratio_dH_%g", dh);
+        field_svgs[i].first = write_void_ratio_map(sn, fo, dir / stem);
+        maps.push_back(std::string(stem) + ".png");
+        std::snprintf(stem, sizeof stem, "strain_dH_%g", dh);
+        field_svgs[i].second = write_volumetric_strain_map(sn, fo, dir / stem);
+        maps.push_back(std::string(stem) + ".png");
         if (nearest < 0 ||
             std::abs(dh - 0.02) <
                 std::abs(snaps["snapshots"][nearest]["d_over_H"].get<double>() -
@@ -494,6 +633,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
           nearest = static_cast<int>(i);
       }
     }
+    map_snapshot = nearest;
     if (nearest >= 0) {
       const json& sn = snaps["snapshots"][nearest];
       ParticleMapOptions mo;
@@ -521,21 +661,28 @@ json run_compare_job(const Case& input, const fs::path& dir,
     }
   }
 
-  json summary = {{"scene", "compare"},
-                  {"mode", passive ? "passive" : "active"},
-                  {"condition", dem::wall_condition_name(wall.wall.condition)},
-                  {"strength", strength},
-                  {"dem", dem_summary},
-                  {"blocks", blocks},
-                  {"comparison", rows},
-                  {"design_check", design},
-                  {"dlo_failures", dlo_failures},
-                  {"figures", {"K_vs_dH.png", "K_vs_dH.pdf", "K_vs_dH.svg"}},
-                  {"maps", maps},
-                  {"rupture_surface", rupture},
-                  {"rampart_version", kVersion},
-                  {"case", c.to_json()}};
+  json summary = {
+      {"scene", "compare"},
+      {"mode", passive ? "passive" : "active"},
+      {"condition", dem::wall_condition_name(wall.wall.condition)},
+      {"strength", strength},
+      {"dem", dem_summary},
+      {"blocks", blocks},
+      {"comparison", rows},
+      {"design_check", design},
+      {"dlo_failures", dlo_failures},
+      {"friction_series", friction_series_json(friction_points)},
+      {"figures",
+       {"K_vs_dH.png", "K_vs_dH.pdf", "K_vs_dH.svg", "K_vs_tan_delta.png",
+        "K_vs_tan_delta.pdf", "K_vs_tan_delta.svg", "delta_vs_delta_w.png",
+        "delta_vs_delta_w.pdf", "delta_vs_delta_w.svg"}},
+      {"maps", maps},
+      {"rupture_surface", rupture},
+      {"rampart_version", kVersion},
+      {"case", c.to_json()}};
   write_file_atomic(dir / "comparison.csv", csv);
+  write_file_atomic(dir / "friction_series.csv",
+                    friction_series_csv(friction_points));
   std::string mechanism = overlay_svg;
   if (mechanism.empty()) {
     std::ifstream in(dlo_dirs[0] / "mechanism.svg");  // empty if it failed
@@ -546,8 +693,23 @@ json run_compare_job(const Case& input, const fs::path& dir,
     std::ifstream in(dir / "case.resolved.toml");
     resolved.assign(std::istreambuf_iterator<char>(in), {});
   }
+  ReportFigures figures;
+  figures.k_vs_dh = plot_svg(plot);
+  figures.k_vs_tan_delta = plot_svg(k_tan_plot);
+  figures.delta_vs_delta_w = plot_svg(delta_plot);
+  figures.mechanism = mechanism;
+  if (map_snapshot >= 0) {
+    figures.maps.push_back(
+        {"Local void ratio on a grid of cells (exact particle-cell areas).",
+         field_svgs[map_snapshot].first});
+    figures.maps.push_back(
+        {"Local volumetric strain per time step from the Delaunay "
+         "triangulation of the particle centroids and their velocities "
+         "(red dilation, blue contraction).",
+         field_svgs[map_snapshot].second});
+  }
   write_file_atomic(dir / "report.html",
-                    report_html(summary, plot_svg(plot), mechanism, resolved));
+                    report_html(summary, figures, resolved));
   write_json_atomic(dir / "summary.json", summary);
   return summary;
 }

@@ -69,7 +69,8 @@ nlohmann::json snapshots_json(const std::vector<dem::WallSnapshot>& snapshots) {
            {"position", {p.position.x, p.position.y}},
            {"angle", p.angle},
            {"rotation", p.rotation},
-           {"displacement", {p.displacement.x, p.displacement.y}}});
+           {"displacement", {p.displacement.x, p.displacement.y}},
+           {"velocity", {p.velocity.x, p.velocity.y}}});
     for (const dem::SnapshotContact& k : s.contacts)
       contacts.push_back({{"a", k.a},
                           {"b", k.b},
@@ -77,14 +78,24 @@ nlohmann::json snapshots_json(const std::vector<dem::WallSnapshot>& snapshots) {
                           {"normal_force", k.normal_force},
                           {"tangent_force", k.tangent_force},
                           {"point", {k.point.x, k.point.y}}});
+    nlohmann::json e = nlohmann::json::array();
+    for (double v : s.void_ratio.e)
+      e.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
     all.push_back({{"d_over_H", s.d_over_h_target},
                    {"d_over_H_actual", s.row.d_over_h},
                    {"K", s.row.K},
                    {"particles", particles},
-                   {"contacts", contacts}});
+                   {"contacts", contacts},
+                   {"void_ratio_grid",
+                    {{"x0", s.void_ratio.x0},
+                     {"x1", s.void_ratio.x1},
+                     {"cell", s.void_ratio.cell},
+                     {"nx", s.void_ratio.nx},
+                     {"ny", s.void_ratio.ny},
+                     {"e", e}}}});
   }
   return {
-      {"format", "rampart.wall-snapshots"}, {"version", 1}, {"snapshots", all}};
+      {"format", "rampart.wall-snapshots"}, {"version", 2}, {"snapshots", all}};
 }
 
 // NaN is not JSON: a value that could not be measured is null.
@@ -111,6 +122,7 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   read_scene_groups(c, &o.particles, &o.packing, &o.dem);
   o.output.interval = c.get_double("output.interval");
   o.output.snapshots = c.get_doubles("output.snapshots");
+  o.output.void_ratio_cell = c.get_double("output.void_ratio_cell");
   std::string why;
   if (!o.validate(&why)) {
     // The scene names fields by their case keys ("wall.friction = ...").

@@ -9,52 +9,12 @@
 #include <vector>
 
 #include "cairo_render.hpp"
+#include "map_frame.hpp"
 
 namespace rampart::compare {
 namespace {
 
 using nlohmann::json;
-
-struct Frame {
-  double x0, y0, x1, y1, scale, margin;
-  double X(double x) const { return (x - x0) * scale + margin; }
-  double Y(double y) const { return (y1 - y) * scale + margin; }
-  double width() const { return (x1 - x0) * scale + 2 * margin; }
-  double height() const { return (y1 - y0) * scale + 2 * margin + 24; }
-};
-
-Frame frame_of(const json& snap, double d) {
-  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
-  bool first = true;
-  for (const json& p : snap.at("particles")) {
-    const double x = p["position"][0].get<double>(),
-                 y = p["position"][1].get<double>();
-    if (first) {
-      x0 = x1 = x;
-      y0 = y1 = y;
-      first = false;
-    }
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-  }
-  x0 = std::min(x0 - d, 0.0);
-  y0 = std::min(y0 - d, 0.0);
-  x1 += d;
-  y1 += d;
-  const double scale = 1200.0 / (x1 - x0);
-  return {x0, y0, x1, y1, scale, 20};
-}
-
-// The value below which 95 % of `v` lie (0 for an empty list): colour and
-// arrow scales, so a few flung particles do not wash out the rest.
-double percentile95(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const std::size_t k = (v.size() - 1) * 95 / 100;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
 
 void spin_colour(cairo_t* cr, double s) {
   s = std::clamp(s, -1.0, 1.0);
@@ -103,12 +63,6 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
     cairo_set_line_width(cr, 0.4);
     cairo_stroke(cr);
   }
-  // The base line (y = 0) and the wall's position (x = d).
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1.5);
-  cairo_move_to(cr, f.X(f.x0), f.Y(0));
-  cairo_line_to(cr, f.X(f.x1), f.Y(0));
-  cairo_stroke(cr);
   if (o.force_chains) {
     std::map<int, std::pair<double, double>> at;
     for (const json& p : snap["particles"])
@@ -197,12 +151,7 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
   }
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, 13);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_move_to(cr, f.margin, f.height() - 8);
-  cairo_show_text(cr, o.title.c_str());
+  draw_base_and_title(cr, f, o.title);
 }
 
 }  // namespace

@@ -55,6 +55,35 @@ void text_at(cairo_t* cr, double x, double y, const std::string& s,
   cairo_show_text(cr, s.c_str());
 }
 
+void draw_marker(cairo_t* cr, Marker m, double x, double y) {
+  const double r = 4.0;
+  switch (m) {
+    case Marker::kNone:
+      return;
+    case Marker::kDisc:
+      cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+      cairo_fill(cr);
+      return;
+    case Marker::kSquare:
+      cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+      cairo_fill(cr);
+      return;
+    case Marker::kRing:
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+      cairo_set_line_width(cr, 1.5);
+      cairo_stroke(cr);
+      return;
+    case Marker::kTriangle:
+      cairo_move_to(cr, x, y - 1.2 * r);
+      cairo_line_to(cr, x + r, y + 0.8 * r);
+      cairo_line_to(cr, x - r, y + 0.8 * r);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      return;
+  }
+}
+
 void draw(const Plot& p, cairo_t* cr) {
   const double W = p.width, H = p.height;
   // The right margin fits the widest level label.
@@ -75,6 +104,19 @@ void draw(const Plot& p, cairo_t* cr) {
     for (double v : s.x) xr.add(v);
     for (double v : s.y) yr.add(v);
   }
+  // Error bars widen the range by at most half the data's span (a 95 %
+  // interval from two seeds can be ten times its mean's spread); longer
+  // bars are cut at the frame.
+  if (!yr.empty()) {
+    const double reach = 0.5 * std::max(yr.hi - yr.lo, 0.1 * std::abs(yr.hi));
+    const Range data = yr;
+    for (const PlotSeries& s : p.series) {
+      for (double v : s.y_low)
+        yr.add(std::max({v, data.lo - reach,
+                         p.y_from_zero && data.lo >= 0 ? 0.0 : -HUGE_VAL}));
+      for (double v : s.y_high) yr.add(std::min(v, data.hi + reach));
+    }
+  }
   for (const PlotLevel& l : p.levels) yr.add(l.y);
   for (const PlotMark& m : p.marks) xr.add(m.x);
   for (const PlotPoint& q : p.points) {
@@ -84,6 +126,7 @@ void draw(const Plot& p, cairo_t* cr) {
   if (xr.empty()) xr = {0, 1};
   if (yr.empty()) yr = {0, 1};
   if (p.y_from_zero) yr.lo = std::min(yr.lo, 0.0);
+  if (p.x_from_zero) xr.lo = std::min(xr.lo, 0.0);
   if (xr.hi == xr.lo) xr.hi = xr.lo + 1;
   if (yr.hi == yr.lo) yr.hi = yr.lo + 1;
   const double xs = nice_step(xr.hi - xr.lo), ys = nice_step(yr.hi - yr.lo);
@@ -154,6 +197,26 @@ void draw(const Plot& p, cairo_t* cr) {
   }
   for (const PlotSeries& s : p.series) {
     set_colour(cr, s.colour);
+    cairo_set_line_width(cr, 1.0);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    for (std::size_t i = 0;
+         i < s.x.size() && i < s.y_low.size() && i < s.y_high.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y_low[i]) ||
+          !std::isfinite(s.y_high[i]))
+        continue;
+      const double x = X(s.x[i]);
+      cairo_move_to(cr, x, Y(s.y_low[i]));
+      cairo_line_to(cr, x, Y(s.y_high[i]));
+      cairo_move_to(cr, x - 3, Y(s.y_low[i]));
+      cairo_line_to(cr, x + 3, Y(s.y_low[i]));
+      cairo_move_to(cr, x - 3, Y(s.y_high[i]));
+      cairo_line_to(cr, x + 3, Y(s.y_high[i]));
+      cairo_stroke(cr);
+    }
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+        draw_marker(cr, s.marker, X(s.x[i]), Y(s.y[i]));
+    if (!s.line) continue;
     cairo_set_line_width(cr, s.width);
     cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
     bool pen = false;
@@ -201,17 +264,35 @@ void draw(const Plot& p, cairo_t* cr) {
   }
   // Legend of the series, top right inside the plot.
   double ly = top + 10;
+  double widest_label = 0;
+  for (const PlotSeries& s : p.series) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s.label.c_str(), &e);
+    widest_label = std::max(widest_label, e.x_advance);
+  }
+  const double lx =
+      p.legend_left ? left + 10 : left + pw - 35 - std::max(85.0, widest_label);
+  int entries = 0;
+  for (const PlotSeries& s : p.series) entries += s.label.empty() ? 0 : 1;
+  if (entries > 0) {
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    cairo_rectangle(cr, lx - 5, ly - 8, 35 + widest_label, 15.0 * entries + 2);
+    cairo_fill(cr);
+  }
   for (const PlotSeries& s : p.series) {
     if (s.label.empty()) continue;
     set_colour(cr, s.colour);
-    cairo_set_line_width(cr, s.width);
-    cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
-    cairo_move_to(cr, left + pw - 120, ly);
-    cairo_line_to(cr, left + pw - 100, ly);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
+    if (s.line) {
+      cairo_set_line_width(cr, s.width);
+      cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
+      cairo_move_to(cr, lx, ly);
+      cairo_line_to(cr, lx + 20, ly);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+    }
+    draw_marker(cr, s.marker, lx + 10, ly);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text_at(cr, left + pw - 95, ly, s.label, 0.0, 0.5);
+    text_at(cr, lx + 25, ly, s.label, 0.0, 0.5);
     ly += 15;
   }
 }

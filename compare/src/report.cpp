@@ -73,8 +73,7 @@ std::string reading(double r) {
 
 }  // namespace
 
-std::string report_html(const json& s, const std::string& k_svg,
-                        const std::string& mechanism_svg,
+std::string report_html(const json& s, const ReportFigures& figures,
                         const std::string& resolved_case) {
   const json& st = s["strength"];
   const json& dem = s["dem"];
@@ -115,7 +114,8 @@ std::string report_html(const json& s, const std::string& k_svg,
             : std::string("–")) +
        "</td></tr></table>\n";
 
-  h += "<h2>K against wall displacement</h2>\n" + inline_svg(k_svg) + "\n";
+  h += "<h2>K against wall displacement</h2>\n" + inline_svg(figures.k_vs_dh) +
+       "\n";
   h += "<table><tr><th>DEM (" + std::to_string(dem.value("seeds", 0)) +
        " seeds)</th><th>mean</th></tr>";
   h += "<tr><td>K_peak</td><td>" + interval(dem["K_peak"]) + "</td></tr>";
@@ -125,6 +125,25 @@ std::string report_html(const json& s, const std::string& k_svg,
        "</td></tr>";
   h += "<tr><td>δ mobilised (°)</td><td>" +
        interval(dem["delta_mobilised_critical"]) + "</td></tr></table>\n";
+
+  h += "<h2>K and wall friction</h2>\n<p>Each wall friction (and condition) "
+       "of the series: the DEM's K at peak (rings) and at critical state "
+       "(discs) with their 95 % intervals over the seeds, at the friction "
+       "mobilised there; the DLO at φ_crit and the mobilised δ (triangles); "
+       "the theories at φ_crit for 0 ≤ δ ≤ φ_crit.</p>\n" +
+       inline_svg(figures.k_vs_tan_delta) + "\n" +
+       inline_svg(figures.delta_vs_delta_w) + "\n";
+  h += "<table><tr><th>condition</th><th>tan δ_w</th><th>K_peak</th><th>tan "
+       "δ at peak</th><th>K_critical</th><th>tan δ critical</th><th>DLO "
+       "(φ_crit)</th></tr>";
+  for (const json& p : s["friction_series"])
+    h += "<tr><td>" + escape(p["condition"].get<std::string>()) + "</td><td>" +
+         num(p["wall_friction"], "%.2f") + "</td><td>" + interval(p["K_peak"]) +
+         "</td><td>" + num(p["tan_delta_peak"]["mean"]) + "</td><td>" +
+         interval(p["K_critical"]) + "</td><td>" +
+         interval(p["tan_delta_critical"]) + "</td><td>" +
+         num(p["DLO_K_phi_crit"]) + "</td></tr>";
+  h += "</table>\n";
 
   h += "<h2>Comparison</h2>\n<table><tr><th>method</th><th>φ</th><th>δ</th>"
        "<th>K</th><th>DEM peak / K</th><th>DEM 0.5 % / K</th><th>DEM "
@@ -153,7 +172,7 @@ std::string report_html(const json& s, const std::string& k_svg,
        "accumulated particle rotation (blue clockwise, red anticlockwise) "
        "near d/H = 2 %, with the Rankine rupture line from the wall toe "
        "(orange, 45° ∓ φ_crit/2).</p>\n" +
-       inline_svg(mechanism_svg) + "\n";
+       inline_svg(figures.mechanism) + "\n";
   if (s.contains("rupture_surface") && s["rupture_surface"].is_object())
     h += "<p>Rupture surface at d/H = " +
          num(s["rupture_surface"]["d_over_H"], "%.3f") + ": measured " +
@@ -161,6 +180,13 @@ std::string report_html(const json& s, const std::string& k_svg,
          "° from horizontal (purple; base of the particles that moved more "
          "than half the wall), Rankine " +
          num(s["rupture_surface"]["rankine_angle_deg"], "%.1f") + "°.</p>\n";
+
+  if (!figures.maps.empty()) {
+    h += "<h2>Particle maps</h2>\n";
+    for (const auto& [caption, svg] : figures.maps)
+      h += "<figure>" + inline_svg(svg) + "<figcaption>" + escape(caption) +
+           "</figcaption></figure>\n";
+  }
 
   h += "<h2>Design check (EN 1997-1, Design Approach 1)</h2>\n";
   if (s["design_check"].empty()) {

@@ -94,32 +94,13 @@ WallRow WallScene::measure() const {
       static_cast<int>(std::ceil(kGlobalRaysPerSize * (right - face) / d_)));
   row.global_height = surface(face, right, global_rays);
 
-  // Current particle polygons (near a region) for the void ratios.
-  const std::vector<BodyId> bodies = w.particle_bodies();
-  auto current = [&](const packing::Rect& r) {
-    packing::ParticleList list;
-    for (BodyId id : bodies) {
-      const int i = shape_index_[static_cast<std::size_t>(w.particle_id(id))];
-      const packing::Particle& src = particles_[static_cast<std::size_t>(i)];
-      const Vec2 pos = w.position(id);
-      const double rad = bounding_radius(src.shape);
-      if (pos.x + rad < r.x0 || pos.x - rad > r.x1 || pos.y + rad < r.y0 ||
-          pos.y - rad > r.y1)
-        continue;
-      packing::Particle p = src;
-      p.position = pos;
-      p.angle = w.angle(id);
-      list.push_back(std::move(p));
-    }
-    return list;
-  };
   if (row.H > 0.0) {
     const packing::Rect local{face, y_ref_, face + zone, y_ref_ + row.H};
-    row.e = packing::void_ratio_in(current(local), local);
+    row.e = packing::void_ratio_in(current_particles(local), local);
   }
   if (row.global_height > 0.0) {
     const packing::Rect global{face, 0.0, right, row.global_height};
-    row.global_e = packing::void_ratio_in(current(global), global);
+    row.global_e = packing::void_ratio_in(current_particles(global), global);
   }
 
   const Vec2 pt = wall_force(&row.wall_contacts);
@@ -138,6 +119,7 @@ WallRow WallScene::measure() const {
   row.K = earth_pressure_coefficient(row.P, row.e, rho, g, row.H);
   row.K_mean = earth_pressure_coefficient(row.P_mean, row.e, rho, g, row.H);
   row.heave = row.H - H0_;
+  const std::vector<BodyId> bodies = w.particle_bodies();
   row.coordination = bodies.empty() ? 0.0
                                     : 2.0 * particle_pairs /
                                           static_cast<double>(bodies.size());
@@ -203,6 +185,65 @@ int WallScene::contact_code(BodyId body) const {
   return kBoundaryOther;
 }
 
+packing::ParticleList WallScene::current_particles(
+    const packing::Rect& r) const {
+  const World& w = *world_;
+  packing::ParticleList list;
+  for (BodyId id : w.particle_bodies()) {
+    const int i = shape_index_[static_cast<std::size_t>(w.particle_id(id))];
+    const packing::Particle& src = particles_[static_cast<std::size_t>(i)];
+    const Vec2 pos = w.position(id);
+    const double rad = bounding_radius(src.shape);
+    if (pos.x + rad < r.x0 || pos.x - rad > r.x1 || pos.y + rad < r.y0 ||
+        pos.y - rad > r.y1)
+      continue;
+    packing::Particle p = src;
+    p.position = pos;
+    p.angle = w.angle(id);
+    list.push_back(std::move(p));
+  }
+  return list;
+}
+
+VoidRatioGrid WallScene::void_ratio_grid() const {
+  const World& w = *world_;
+  VoidRatioGrid g;
+  g.x0 = wall_face();
+  g.x1 = W_;
+  g.cell = options_.output.void_ratio_cell * d_;
+  if (!(g.x1 > g.x0)) return g;
+  // The highest particle top bounds the grid.
+  double top = 0.0;
+  for (BodyId id : w.particle_bodies()) {
+    const int i = shape_index_[static_cast<std::size_t>(w.particle_id(id))];
+    top = std::max(top, w.position(id).y +
+                            bounding_radius(
+                                particles_[static_cast<std::size_t>(i)].shape));
+  }
+  if (!(top > 0.0)) return g;
+  const packing::Rect region{g.x0, 0.0, g.x1, top};
+  const packing::AreaGrid areas =
+      packing::solid_area_grid(current_particles(region), region, g.cell);
+  g.nx = areas.nx;
+  g.ny = areas.ny;
+  g.e.assign(areas.solid.size(), NAN);
+  const double ray_top = top + d_;
+  for (int i = 0; i < g.nx; ++i) {
+    const packing::Rect column = areas.cell_rect(i, 0);
+    double surface = ray_top;
+    for (int k = 0; k < 3; ++k) {
+      const double x = column.x0 + column.width() * (k + 0.5) / 3.0;
+      const auto hit =
+          w.ray_cast({x, ray_top}, {x, -0.5 * d_}, RayTarget::kParticlesOnly);
+      surface = std::min(surface, hit ? hit->point.y : 0.0);
+    }
+    for (int j = 0; j < g.ny; ++j)
+      if (areas.cell_rect(i, j).y1 <= surface)
+        g.e[static_cast<std::size_t>(j) * g.nx + i] = areas.void_ratio(i, j);
+  }
+  return g;
+}
+
 WallSnapshot WallScene::snapshot(double target) const {
   const World& w = *world_;
   WallSnapshot s;
@@ -215,6 +256,7 @@ WallSnapshot WallScene::snapshot(double target) const {
     p.angle = w.angle(id);
     p.rotation = p.angle - start_angle_[static_cast<std::size_t>(i)];
     p.displacement = p.position - start_position_[static_cast<std::size_t>(i)];
+    p.velocity = w.velocity(id);
     s.particles.push_back(p);
   }
   std::sort(s.particles.begin(), s.particles.end(),
@@ -235,6 +277,7 @@ WallSnapshot WallScene::snapshot(double target) const {
     if (c.point_count > 0) sc.point = (1.0 / c.point_count) * sum;
     s.contacts.push_back(sc);
   }
+  s.void_ratio = void_ratio_grid();
   return s;
 }
 

@@ -91,6 +91,9 @@ bool WallSceneOptions::validate(std::string* why) const {
     if (!in(s, 0.0, 10.0))
       return field_error(why, "output.snapshots", s,
                          "every entry must be in [0, 10]");
+  if (!in(output.void_ratio_cell, 0.25, 100.0))
+    return field_error(why, "output.void_ratio_cell", output.void_ratio_cell,
+                       "must be in [0.25, 100] particle sizes");
   if (limits.max_steps < 1)
     return field_error(why, "limits.max_steps", limits.max_steps,
                        "must be >= 1");

@@ -225,4 +225,64 @@ double void_ratio_in(const Packing& packing, const Rect& region) {
   return (region.area() - solid) / solid;
 }
 
+Rect AreaGrid::cell_rect(int i, int j) const {
+  return {region.x0 + i * cell, region.y0 + j * cell,
+          std::min(region.x1, region.x0 + (i + 1) * cell),
+          std::min(region.y1, region.y0 + (j + 1) * cell)};
+}
+
+double AreaGrid::void_ratio(int i, int j) const {
+  const double s = solid[static_cast<std::size_t>(j) * nx + i];
+  return s > 0.0 ? (cell_rect(i, j).area() - s) / s
+                 : std::numeric_limits<double>::infinity();
+}
+
+AreaGrid solid_area_grid(const ParticleList& particles, const Rect& region,
+                         double cell) {
+  AreaGrid g;
+  g.region = region;
+  g.cell = cell;
+  // A region a whole number of cells wide is not given a sliver column
+  // by rounding.
+  g.nx = std::max(1, static_cast<int>(std::ceil(region.width() / cell - 1e-9)));
+  g.ny =
+      std::max(1, static_cast<int>(std::ceil(region.height() / cell - 1e-9)));
+  g.solid.assign(static_cast<std::size_t>(g.nx) * g.ny, 0.0);
+  auto column = [&](double x) {
+    return std::clamp(static_cast<int>(std::floor((x - region.x0) / cell)), 0,
+                      g.nx - 1);
+  };
+  auto row = [&](double y) {
+    return std::clamp(static_cast<int>(std::floor((y - region.y0) / cell)), 0,
+                      g.ny - 1);
+  };
+  for (const Particle& p : particles) {
+    const bool disc = p.shape.kind == ShapeKind::kDisc;
+    const ConvexPolygon polygon = disc ? ConvexPolygon() : p.world_polygon();
+    Rect box{p.position.x, p.position.y, p.position.x, p.position.y};
+    if (disc) {
+      box = {p.position.x - p.shape.radius, p.position.y - p.shape.radius,
+             p.position.x + p.shape.radius, p.position.y + p.shape.radius};
+    } else {
+      for (const Vec2& v : polygon.vertices()) {
+        box.x0 = std::min(box.x0, v.x);
+        box.y0 = std::min(box.y0, v.y);
+        box.x1 = std::max(box.x1, v.x);
+        box.y1 = std::max(box.y1, v.y);
+      }
+    }
+    if (box.x1 <= region.x0 || box.x0 >= region.x1 || box.y1 <= region.y0 ||
+        box.y0 >= region.y1)
+      continue;
+    for (int j = row(box.y0); j <= row(box.y1); ++j)
+      for (int i = column(box.x0); i <= column(box.x1); ++i) {
+        const Rect r = g.cell_rect(i, j);
+        g.solid[static_cast<std::size_t>(j) * g.nx + i] +=
+            disc ? disc_rect_intersection_area(p.position, p.shape.radius, r)
+                 : polygon.clipped(r).area();
+      }
+  }
+  return g;
+}
+
 }  // namespace rampart::packing

@@ -486,13 +486,32 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   const CliRun r =
       rampart(quick + " --seeds 2 --out " + d.string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
-  for (const char* f :
-       {"summary.json", "comparison.csv", "K_vs_dH.png", "K_vs_dH.pdf",
-        "K_vs_dH.svg", "report.html", "case.resolved.toml",
-        "dem/seed_1/summary.json", "dem/seed_2/summary.json",
-        "dlo/phi_crit_delta_mobilised/mechanism.svg", "mechanism_overlay.png",
-        "mechanism_overlay.pdf", "mechanism_overlay.svg", "map_dH_0.02.png",
-        "contacts_dH_0.02.png"})
+  for (const char* f : {"summary.json",
+                        "comparison.csv",
+                        "K_vs_dH.png",
+                        "K_vs_dH.pdf",
+                        "K_vs_dH.svg",
+                        "report.html",
+                        "case.resolved.toml",
+                        "dem/seed_1/summary.json",
+                        "dem/seed_2/summary.json",
+                        "dlo/phi_crit_delta_mobilised/mechanism.svg",
+                        "mechanism_overlay.png",
+                        "mechanism_overlay.pdf",
+                        "mechanism_overlay.svg",
+                        "map_dH_0.02.png",
+                        "contacts_dH_0.02.png",
+                        "void_ratio_dH_0.02.png",
+                        "void_ratio_dH_0.02.svg",
+                        "strain_dH_0.02.png",
+                        "strain_dH_0.02.pdf",
+                        "K_vs_tan_delta.png",
+                        "K_vs_tan_delta.pdf",
+                        "K_vs_tan_delta.svg",
+                        "delta_vs_delta_w.png",
+                        "delta_vs_delta_w.pdf",
+                        "delta_vs_delta_w.svg",
+                        "friction_series.csv"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   const auto s = read_json(d / "summary.json");
   EXPECT_EQ(s["dem"]["seeds"], 2);
@@ -532,13 +551,34 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   EXPECT_GT(inked_pixels(shot), 20000);
 
-  // A second run finds the biaxial test in its cache.
+  // A second run finds the biaxial test in its cache; it adds a rough
+  // wall in both conditions to the K - tan(delta) series.
   const fs::path d2 = fresh_dir("compare_again");
   const CliRun again =
-      rampart(quick + " --seeds 1 --cache " + (d / "cache").string() +
-              " --out " + d2.string());
+      rampart(quick +
+              " --seeds 1 --set compare.wall_frictions=[0.3] --set "
+              "compare.conditions=both --cache " +
+              (d / "cache").string() + " --out " + d2.string());
   ASSERT_EQ(again.code, 0) << again.out;
-  EXPECT_TRUE(read_json(d2 / "summary.json")["strength"]["reused"].get<bool>());
+  const auto s2 = read_json(d2 / "summary.json");
+  EXPECT_TRUE(s2["strength"]["reused"].get<bool>());
+  // B at 0 (the case's own) first, then B 0.3, A 0, A 0.3. Coulomb
+  // friction bounds every contact's shear by tan(delta_w) times its normal
+  // force, so the mobilised tan(delta) cannot exceed the wall's (1e-6 for
+  // float rounding); the DLO answers each.
+  ASSERT_EQ(s2["friction_series"].size(), 4u);
+  EXPECT_EQ(s2["friction_series"][0]["condition"], "B");
+  EXPECT_EQ(s2["friction_series"][0]["wall_friction"], 0.0);
+  for (const auto& p : s2["friction_series"]) {
+    const double tw = p["wall_friction"].get<double>();
+    for (const char* k : {"tan_delta_peak", "tan_delta_critical"}) {
+      EXPECT_LE(p[k]["mean"].get<double>(), tw + 1e-6) << k << " " << tw;
+      EXPECT_GE(p[k]["mean"].get<double>(), -1e-6) << k << " " << tw;
+    }
+    EXPECT_GT(p["DLO_K_phi_crit"].get<double>(), 1.0);
+  }
+  EXPECT_TRUE(
+      fs::exists(d2 / "friction_series/A_tanw_0.3/seed_1/summary.json"));
 
   const CliRun bad =
       rampart("compare --case " + std::string(RAMPART_SOURCE_DIR) +

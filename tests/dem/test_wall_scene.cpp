@@ -137,6 +137,32 @@ TEST(WallScene, PassiveSmoothWallPeaksAboveCriticalAboveOne) {
   EXPECT_GE(r.snapshots[0].row.d_over_h, 0.01 - 1e-12);
   EXPECT_EQ(static_cast<int>(r.snapshots[0].particles.size()), s.particles);
   EXPECT_FALSE(r.snapshots[0].contacts.empty());
+  // Its void-ratio grid spans [wall face, W] in cells of 2 d; cells below
+  // the surface hold a settled granular e (dodecagons: well inside
+  // (0, 1.5)), the top row (cut at the highest particle) is blank.
+  const VoidRatioGrid& grid = r.snapshots[0].void_ratio;
+  EXPECT_NEAR(grid.cell, 2.0 * scene.particle_size(), 1e-12);
+  EXPECT_NEAR(grid.x1, scene.width(), 1e-12);
+  ASSERT_EQ(static_cast<int>(grid.e.size()), grid.nx * grid.ny);
+  EXPECT_EQ(grid.nx, static_cast<int>(
+                         std::ceil((grid.x1 - grid.x0) / grid.cell - 1e-9)));
+  int finite = 0;
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      const double e = grid.e[static_cast<std::size_t>(j) * grid.nx + i];
+      if (j == grid.ny - 1) {
+        EXPECT_TRUE(std::isnan(e)) << i;
+      }
+      if (!std::isfinite(e)) continue;
+      ++finite;
+      EXPECT_GT(e, 0.0);
+      EXPECT_LT(e, 1.5);
+    }
+  EXPECT_GE(finite, grid.nx * (grid.ny - 2));
+  double speed = 0;
+  for (const SnapshotParticle& p : r.snapshots[0].particles)
+    speed = std::max(speed, std::hypot(p.velocity.x, p.velocity.y));
+  EXPECT_GT(speed, 0.0);
 }
 
 TEST(WallScene, ActiveSmoothWallBelowOne) {

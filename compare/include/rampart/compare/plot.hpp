@@ -13,12 +13,19 @@ struct Colour {
   double r = 0, g = 0, b = 0;
 };
 
+enum class Marker { kNone, kDisc, kSquare, kRing, kTriangle };
+
 struct PlotSeries {
   std::string label;  // empty: not in the legend
   std::vector<double> x, y;
+  // Optional vertical error bars (e.g. a 95 % confidence interval): the
+  // bar of point i runs from y_low[i] to y_high[i]; empty: none.
+  std::vector<double> y_low, y_high;
   Colour colour;
   double width = 1.5;  // pt
   bool dashed = false;
+  bool line = true;  // false: markers only
+  Marker marker = Marker::kNone;
 };
 
 // A horizontal line across the whole x range, labelled at its right end.
@@ -51,6 +58,8 @@ struct Plot {
   std::vector<PlotPoint> points;
   double width = 720, height = 450;  // pt (PDF, SVG) or px (PNG)
   bool y_from_zero = true;
+  bool x_from_zero = false;
+  bool legend_left = false;  // legend in the top left corner
 };
 
 // Writes STEM.png, STEM.pdf and STEM.svg; throws OutputError naming the

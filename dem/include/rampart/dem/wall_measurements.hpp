@@ -117,6 +117,21 @@ struct SnapshotParticle {
   double angle = 0.0;     // rad
   double rotation = 0.0;  // rad; accumulated since the wall started
   Vec2 displacement;      // m; since the wall started
+  Vec2 velocity;          // m/s of the centre of mass, at the snapshot
+};
+
+// Local void ratios on a grid of square cells over [wall face, W] x
+// [0, top of the backfill] (condition B's soil under the wall, left of the
+// face, is not covered), from exact particle-cell intersection areas.
+// Row-major from the bottom left: cell (i, j) spans
+// [x0 + i cell, x0 + (i + 1) cell] x [j cell, (j + 1) cell], the last
+// column cut at W. A cell above the backfill's local surface (its top
+// above the lowest of three rays cast down across its column) is NaN.
+struct VoidRatioGrid {
+  double x0 = 0.0, x1 = 0.0;  // m
+  double cell = 0.0;          // m
+  int nx = 0, ny = 0;
+  std::vector<double> e;
 };
 
 struct SnapshotContact {
@@ -133,6 +148,7 @@ struct WallSnapshot {
   WallRow row;                              // measurements at the snapshot
   std::vector<SnapshotParticle> particles;  // in packing id order
   std::vector<SnapshotContact> contacts;
+  VoidRatioGrid void_ratio;
 };
 
 }  // namespace rampart::dem

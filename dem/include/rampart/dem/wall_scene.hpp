@@ -87,6 +87,7 @@ struct WallSceneOptions {
   struct Output {
     double interval = 0.001;  // d/H between rows, > 0
     std::vector<double> snapshots = {0.005, 0.02, 0.1};  // d/H, >= 0
+    double void_ratio_cell = 2.0;  // particle sizes; snapshot grid cells
   } output;
 
   struct Limits {
@@ -194,6 +195,9 @@ class WallScene {
   // particles touching the wall.
   Vec2 wall_force(int* touching) const;
   WallSnapshot snapshot(double target) const;
+  VoidRatioGrid void_ratio_grid() const;
+  // The particles (current poses) whose bounding circles reach `region`.
+  packing::ParticleList current_particles(const packing::Rect& region) const;
   int contact_code(BodyId body) const;
   RunStatus add_retaining_wall();
   RunStatus fail(Termination kind, std::string message);

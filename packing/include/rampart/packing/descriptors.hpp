@@ -54,4 +54,21 @@ Grading grading(const Packing& packing);
 double void_ratio_in(const ParticleList& particles, const Rect& region);
 double void_ratio_in(const Packing& packing, const Rect& region);
 
+// The solid area of the particles in each cell of a grid laid over
+// `region`: square cells of side `cell` from the region's bottom left, the
+// last column and row cut at its edges; row-major from the bottom (cell
+// (i, j) at solid[j * nx + i]). Exact intersection areas; each particle is
+// clipped against only the cells its bounding box touches.
+struct AreaGrid {
+  Rect region;
+  double cell = 1.0;
+  int nx = 0, ny = 0;
+  std::vector<double> solid;
+  Rect cell_rect(int i, int j) const;
+  // (cell area - solid) / solid; +inf for an empty cell.
+  double void_ratio(int i, int j) const;
+};
+AreaGrid solid_area_grid(const ParticleList& particles, const Rect& region,
+                         double cell);
+
 }  // namespace rampart::packing
