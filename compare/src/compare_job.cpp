@@ -226,6 +226,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
   // strength + dem, in parallel processes.
   std::vector<std::function<void()>> tasks;
   std::vector<std::string> task_names;
+  const bool strength_cached = from_biaxial && has_cached_biaxial(c, cache);
   if (from_biaxial) {
     tasks.push_back([&] { (void)cached_biaxial_summary(c, cache); });
     task_names.push_back("biaxial test");
@@ -270,8 +271,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
   json strength;
   double phi_peak = c.get_double("compare.phi"), phi_crit = phi_peak;
   if (from_biaxial) {
-    bool reused = false;
-    const json b = cached_biaxial_summary(c, cache, &reused);
+    const json b = cached_biaxial_summary(c, cache);
     phi_peak = b.at("phi_peak_deg").get<double>();
     phi_crit = b.at("phi_crit_deg").get<double>();
     strength = {
@@ -283,7 +283,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
         {"void_ratio_initial", b.value("void_ratio_initial", 0.0)},
         {"particles", b.value("particles", 0)},
         {"run", (cache / biaxial_content_hash(c)).string()},
-        {"reused", reused}};
+        {"reused", strength_cached}};
   } else {
     strength = {{"source", "value"},
                 {"phi_peak_deg", phi_peak},
@@ -444,6 +444,8 @@ json run_compare_job(const Case& input, const fs::path& dir,
     FrictionSeriesPoint p;
     p.condition = configs[k].condition;
     p.wall_friction = configs[k].wall_friction;
+    p.contact_friction = std::sqrt(configs[k].wall_friction *
+                                   c.get_double("particles.friction"));
     p.k_peak = stats[k].k_peak;
     p.tan_delta_peak = stats[k].tan_delta_peak;
     p.k_critical = stats[k].k_crit;
@@ -457,8 +459,8 @@ json run_compare_job(const Case& input, const fs::path& dir,
   }
   const Plot k_tan_plot =
       k_vs_tan_delta_plot(friction_points, phi_crit, passive);
-  const Plot delta_plot =
-      delta_vs_wall_friction_plot(friction_points, phi_crit);
+  const Plot delta_plot = delta_vs_wall_friction_plot(
+      friction_points, phi_crit, c.get_double("particles.friction"));
   write_plot(k_tan_plot, dir / "K_vs_tan_delta");
   write_plot(delta_plot, dir / "delta_vs_delta_w");
 

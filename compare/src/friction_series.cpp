@@ -121,7 +121,8 @@ Plot k_vs_tan_delta_plot(const std::vector<FrictionSeriesPoint>& points,
 }
 
 Plot delta_vs_wall_friction_plot(const std::vector<FrictionSeriesPoint>& points,
-                                 double phi_crit_deg) {
+                                 double phi_crit_deg,
+                                 double particle_friction) {
   Plot plot;
   plot.title = "Mobilised against local wall friction";
   plot.x_label = "tan delta_w (the wall's local friction)";
@@ -138,6 +139,16 @@ Plot delta_vs_wall_friction_plot(const std::vector<FrictionSeriesPoint>& points,
   one.colour = {0.6, 0.6, 0.6};
   one.dashed = true;
   plot.series.push_back(one);
+  PlotSeries mixed;
+  mixed.label = "contact friction sqrt(tan delta_w mu)";
+  for (int i = 0; i <= 40; ++i) {
+    const double x = one.x[1] * i / 40.0;
+    mixed.x.push_back(x);
+    mixed.y.push_back(std::sqrt(x * particle_friction));
+  }
+  mixed.colour = {0.2, 0.2, 0.2};
+  mixed.width = 1.0;
+  plot.series.push_back(mixed);
   char label[48];
   std::snprintf(label, sizeof label, "tan phi_crit %.3f",
                 std::tan(rad(phi_crit_deg)));
@@ -167,12 +178,14 @@ Plot delta_vs_wall_friction_plot(const std::vector<FrictionSeriesPoint>& points,
 std::string friction_series_csv(
     const std::vector<FrictionSeriesPoint>& points) {
   std::string csv =
-      "condition,wall_friction,seeds,K_peak,K_peak_ci95_low,K_peak_ci95_high,"
+      "condition,wall_friction,contact_friction,seeds,K_peak,K_peak_ci95_low,K_"
+      "peak_ci95_high,"
       "tan_delta_peak,K_critical,K_critical_ci95_low,K_critical_ci95_high,"
       "tan_delta_critical,tan_delta_critical_ci95_low,"
       "tan_delta_critical_ci95_high,DLO_K_phi_crit\n";
   for (const FrictionSeriesPoint& p : points) {
     const double cells[] = {p.wall_friction,
+                            p.contact_friction,
                             static_cast<double>(p.k_peak.n),
                             p.k_peak.mean,
                             p.k_peak.low(),
@@ -201,6 +214,7 @@ json friction_series_json(const std::vector<FrictionSeriesPoint>& points) {
     out.push_back(
         {{"condition", p.condition},
          {"wall_friction", p.wall_friction},
+         {"contact_friction", p.contact_friction},
          {"K_peak", interval_json(p.k_peak)},
          {"tan_delta_peak", interval_json(p.tan_delta_peak)},
          {"K_critical", interval_json(p.k_critical)},

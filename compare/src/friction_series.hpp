@@ -15,6 +15,10 @@ namespace rampart::compare {
 struct FrictionSeriesPoint {
   std::string condition;     // "A" | "B"
   double wall_friction = 0;  // tan(delta_w), the wall's local friction
+  // The friction of a wall-particle contact: Box2D mixes the two bodies'
+  // local frictions as sqrt(tan(delta_w) mu_particles) (methods §1), the
+  // most any contact on the wall can mobilise.
+  double contact_friction = 0;
   // Over the DEM seeds: K at peak with tan(delta) mobilised at that peak,
   // and K at critical state with tan(delta) mobilised there.
   MeanInterval k_peak, tan_delta_peak, k_critical, tan_delta_critical;
@@ -29,9 +33,10 @@ Plot k_vs_tan_delta_plot(const std::vector<FrictionSeriesPoint>& points,
                          double phi_crit_deg, bool passive);
 
 // The mobilised tan(delta) (peak and critical) against the wall's local
-// friction tan(delta_w), with the 1:1 line and tan(phi_crit).
+// friction tan(delta_w), with the 1:1 line, the contact friction
+// sqrt(tan(delta_w) particle_friction) and tan(phi_crit).
 Plot delta_vs_wall_friction_plot(const std::vector<FrictionSeriesPoint>& points,
-                                 double phi_crit_deg);
+                                 double phi_crit_deg, double particle_friction);
 
 // One row per point (the file friction_series.csv) and the same as JSON.
 std::string friction_series_csv(const std::vector<FrictionSeriesPoint>& points);

@@ -41,28 +41,39 @@ std::string biaxial_content_hash(const Case& c) {
   return buf;
 }
 
+namespace {
+
+// The finished run's summary in CACHE/<hash>/, or null.
+nlohmann::json cached_summary(const Case& c,
+                              const std::filesystem::path& cache) {
+  std::ifstream in(cache / biaxial_content_hash(c) / "summary.json");
+  if (!in) return nullptr;
+  try {
+    nlohmann::json s = nlohmann::json::parse(in);
+    // The same inputs, not just the same hash.
+    if (s.value("scene", "") == "biaxial" && s.contains("case") &&
+        biaxial_inputs(c.to_json()) == biaxial_inputs(s["case"]))
+      return s;
+  } catch (const nlohmann::json::exception&) {
+    // An unreadable summary is a run to redo.
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool has_cached_biaxial(const Case& c, const std::filesystem::path& cache) {
+  return !cached_summary(c, cache).is_null();
+}
+
 nlohmann::json cached_biaxial_summary(const Case& c,
                                       const std::filesystem::path& cache,
                                       bool* reused) {
-  const std::string hash = biaxial_content_hash(c);
-  const std::filesystem::path dir = cache / hash;
-  std::ifstream in(dir / "summary.json");
-  if (in) {
-    try {
-      nlohmann::json s = nlohmann::json::parse(in);
-      // The same inputs, not just the same hash.
-      if (s.value("scene", "") == "biaxial" && s.contains("case")) {
-        if (biaxial_inputs(c.to_json()) == biaxial_inputs(s["case"])) {
-          if (reused) *reused = true;
-          return s;
-        }
-      }
-    } catch (const nlohmann::json::exception&) {
-      // An unreadable summary is a run to redo.
-    }
-  }
-  if (reused) *reused = false;
-  return run_dem_biaxial_job(biaxial_case_for(c), dir);
+  nlohmann::json s = cached_summary(c, cache);
+  if (reused) *reused = !s.is_null();
+  if (!s.is_null()) return s;
+  return run_dem_biaxial_job(biaxial_case_for(c),
+                             cache / biaxial_content_hash(c));
 }
 
 }  // namespace rampart::compare

@@ -519,6 +519,7 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   EXPECT_LE(s["dem"]["K_peak"]["ci95_low"].get<double>(),
             s["dem"]["K_peak"]["mean"].get<double>());
   EXPECT_EQ(s["strength"]["source"], "biaxial");
+  EXPECT_FALSE(s["strength"]["reused"].get<bool>());  // a fresh cache
   // Five methods at four (phi, delta) pairs; smooth wall: every theory and
   // the DLO give Rankine for each phi (DLO within its discretisation).
   ASSERT_EQ(s["comparison"].size(), 20u);
@@ -563,16 +564,20 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   const auto s2 = read_json(d2 / "summary.json");
   EXPECT_TRUE(s2["strength"]["reused"].get<bool>());
   // B at 0 (the case's own) first, then B 0.3, A 0, A 0.3. Coulomb
-  // friction bounds every contact's shear by tan(delta_w) times its normal
-  // force, so the mobilised tan(delta) cannot exceed the wall's (1e-6 for
-  // float rounding); the DLO answers each.
+  // friction bounds every contact's shear by its friction times its normal
+  // force; a wall contact's friction is Box2D's mix sqrt(tan(delta_w)
+  // mu_particles), so the mobilised tan(delta) cannot exceed it. 1 %: Box2D
+  // clamps friction against the normal impulse of the previous velocity
+  // iteration (seen: +0.19 % on single steps). The DLO answers each.
   ASSERT_EQ(s2["friction_series"].size(), 4u);
   EXPECT_EQ(s2["friction_series"][0]["condition"], "B");
   EXPECT_EQ(s2["friction_series"][0]["wall_friction"], 0.0);
   for (const auto& p : s2["friction_series"]) {
     const double tw = p["wall_friction"].get<double>();
+    const double mixed = std::sqrt(tw * 0.4663);
+    EXPECT_DOUBLE_EQ(p["contact_friction"].get<double>(), mixed);
     for (const char* k : {"tan_delta_peak", "tan_delta_critical"}) {
-      EXPECT_LE(p[k]["mean"].get<double>(), tw + 1e-6) << k << " " << tw;
+      EXPECT_LE(p[k]["mean"].get<double>(), 1.01 * mixed) << k << " " << tw;
       EXPECT_GE(p[k]["mean"].get<double>(), -1e-6) << k << " " << tw;
     }
     EXPECT_GT(p["DLO_K_phi_crit"].get<double>(), 1.0);

@@ -30,4 +30,7 @@ nlohmann::json cached_biaxial_summary(const Case& c,
                                       const std::filesystem::path& cache,
                                       bool* reused = nullptr);
 
+// True when CACHE holds a finished biaxial run for `c` (nothing is run).
+bool has_cached_biaxial(const Case& c, const std::filesystem::path& cache);
+
 }  // namespace rampart::compare
