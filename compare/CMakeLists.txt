@@ -1,3 +1,6 @@
+# Debian's OpenMPI, for `rampart sweep --mpi`.
+find_package(MPI REQUIRED COMPONENTS CXX)
+
 add_library(rampart_compare STATIC
   src/case_file.cpp
   src/case_schema.cpp
@@ -21,6 +24,10 @@ add_library(rampart_compare STATIC
   src/worker_pool.cpp
   src/report.cpp
   src/compare_job.cpp
+  src/run_scene.cpp
+  src/study.cpp
+  src/sweep.cpp
+  src/sweep_mpi.cpp
   src/friction_series.cpp
   src/particle_map.cpp
   src/map_frame.cpp
@@ -31,7 +38,7 @@ target_include_directories(rampart_compare
   PRIVATE src)
 target_link_libraries(rampart_compare
   PUBLIC rampart_packing rampart_dem rampart_dlo nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO)
+  PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO MPI::MPI_CXX)
 
 add_executable(rampart cli/main.cpp)
 target_link_libraries(rampart PRIVATE rampart_compare CLI11::CLI11)

@@ -17,6 +17,10 @@
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/pack_job.hpp"
+#include "rampart/compare/run_scene.hpp"
+#include "rampart/compare/study.hpp"
+#include "rampart/compare/sweep.hpp"
+#include "rampart/compare/sweep_mpi.hpp"
 #include "rampart/default_case.hpp"
 #include "rampart/version.hpp"
 
@@ -51,22 +55,6 @@ int guarded(const std::optional<fs::path>& out_dir,
 void report(const nlohmann::json& summary, const fs::path& dir, bool json) {
   if (json) std::cout << summary.dump(2) << "\n";
   std::cerr << "rampart: wrote " << dir.string() << "/ (summary.json)\n";
-}
-
-// Runs the scene of a resolved case.
-nlohmann::json run_scene(const rc::Case& c, const fs::path& dir) {
-  const std::string& kind = c.get_string("scene.kind");
-  if (kind == "pack") return rc::run_pack_job(c, dir);
-  if (kind == "dlo-wall") return rc::run_dlo_wall_job(c, dir);
-  if (kind == "wall") return rc::run_dem_wall_job(c, dir);
-  if (kind == "biaxial") return rc::run_dem_biaxial_job(c, dir);
-  if (kind == "dlo-blocks") return rc::run_dlo_blocks_job(c, dir);
-  if (kind == "compare") return rc::run_compare_job(c, dir);
-  throw rc::InputError(
-      "scene.kind = \"" + kind +
-          "\": this scene is not available yet (available: "
-          "pack, dlo-wall, dlo-blocks, wall, biaxial, compare)",
-      "scene.kind");
 }
 
 struct PackArgs {
@@ -300,6 +288,39 @@ int main(int argc, char** argv) {
                       "folder of cached biaxial runs (default OUT/cache)");
   compare->add_flag("--json", compare_json, "print the summary JSON on stdout");
 
+  // rampart sweep STUDY --out DIR [--jobs N] [--retry-failed]
+  //   [--shard i/n | --collect | --emit-slurm | --mpi] [--json]
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "a parameter study: every case of a study file into DIR/runs/<hash>/, "
+      "resumable; DIR/study.csv and a study report");
+  std::string sweep_study, sweep_out, sweep_shard;
+  int sweep_jobs = 0;
+  bool sweep_retry = false, sweep_collect = false, sweep_slurm = false,
+       sweep_mpi = false, sweep_json = false;
+  sweep->add_option("study", sweep_study, "study file (TOML)")->required();
+  sweep->add_option("--out", sweep_out, "output folder")->required();
+  sweep->add_option("--jobs", sweep_jobs,
+                    "worker processes (default: the number of cores)");
+  sweep->add_flag("--retry-failed", sweep_retry,
+                  "run the failed cases again (finished ones are kept)");
+  auto* shard_opt =
+      sweep->add_option("--shard", sweep_shard,
+                        "only shard i of n (i/n, 0 <= i < n); no collect");
+  auto* collect_opt = sweep->add_flag(
+      "--collect", sweep_collect,
+      "assemble study.csv and the report from the finished runs, run nothing");
+  auto* slurm_opt = sweep->add_flag(
+      "--emit-slurm", sweep_slurm,
+      "write DIR/sweep.sbatch, a Slurm job array over the study's shards");
+  auto* mpi_opt = sweep->add_flag(
+      "--mpi", sweep_mpi,
+      "under mpirun: rank 0 hands out the runs, the other ranks run them");
+  shard_opt->excludes(collect_opt)->excludes(slurm_opt)->excludes(mpi_opt);
+  collect_opt->excludes(slurm_opt)->excludes(mpi_opt);
+  slurm_opt->excludes(mpi_opt);
+  sweep->add_flag("--json", sweep_json, "print the summary JSON on stdout");
+
   // rampart dem wall --case F [--set k=v]... --out DIR [--json]
   auto* dem_cmd = app.add_subcommand("dem", "discrete element scenes (Box2D)");
   dem_cmd->require_subcommand(1);
@@ -472,11 +493,44 @@ int main(int argc, char** argv) {
           case_path.empty()
               ? rc::load_case_string(rampart::kDefaultCase, overrides)
               : rc::load_case_file(case_path, overrides);
-      const nlohmann::json s = run_scene(c, dir);
+      const nlohmann::json s = rc::run_scene(c, dir);
       report(s, dir, run_json);
       if (s.value("scene", "") == "compare")
         std::cerr << "rampart: report: " << (dir / "report.html").string()
                   << "\n";
+    });
+  }
+  if (*sweep) {
+    const fs::path dir = sweep_out;
+    return guarded(dir, [&] {
+      const rc::Study study = rc::load_study(sweep_study);
+      if (sweep_slurm) {
+        rc::prepare_output_dir(dir);
+        fs::create_directories(dir / "slurm");
+        const fs::path script = dir / "sweep.sbatch";
+        rc::write_file_atomic(
+            script, rc::slurm_script(study, sweep_study, dir,
+                                     fs::read_symlink("/proc/self/exe")));
+        fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec,
+                        fs::perm_options::add);
+        std::cerr << "rampart: wrote " << script.string() << " ("
+                  << study.cases.size() << " cases)\n";
+        return;
+      }
+      if (sweep_collect) {
+        report(rc::collect_study(study, dir), dir, sweep_json);
+        return;
+      }
+      if (sweep_mpi) {
+        const nlohmann::json r = rc::run_sweep_mpi(study, dir, sweep_retry);
+        if (!r.contains("rank")) report(r, dir, sweep_json);  // rank 0 only
+        return;
+      }
+      rc::SweepOptions o;
+      o.jobs = sweep_jobs;
+      o.retry_failed = sweep_retry;
+      if (!sweep_shard.empty()) o.shard = rc::parse_shard(sweep_shard);
+      report(rc::run_sweep(study, dir, o), dir, sweep_json);
     });
   }
   if (*compare) {

@@ -29,7 +29,8 @@ std::string drain(int fd) {
 }  // namespace
 
 std::vector<TaskOutcome> run_in_processes(
-    const std::vector<std::function<void()>>& tasks, int jobs) {
+    const std::vector<std::function<void()>>& tasks, int jobs,
+    const TaskDone& on_done) {
   if (jobs <= 0) jobs = static_cast<int>(std::thread::hardware_concurrency());
   if (jobs <= 0) jobs = 1;
   std::vector<TaskOutcome> out(tasks.size());
@@ -71,11 +72,14 @@ std::vector<TaskOutcome> run_in_processes(
       o.exit_code = WEXITSTATUS(status);
     else {
       o.exit_code = 1;
+      o.killed = true;
       if (o.message.empty())
         o.message = "worker killed by signal " +
                     std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     }
+    const std::size_t task = it->second.task;
     running.erase(it);
+    if (on_done) on_done(task, o);
   }
   return out;
 }

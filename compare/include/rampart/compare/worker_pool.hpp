@@ -13,12 +13,17 @@ namespace rampart::compare {
 struct TaskOutcome {
   int exit_code = 0;    // 0 success; 2 invalid input; 3 failed solve; 1 other
   std::string message;  // the error's text when the task threw
+  bool killed = false;  // the worker died by a signal (exit_code 1)
 };
+
+// Called in the parent as each task ends, in the order they end.
+using TaskDone = std::function<void(std::size_t task, const TaskOutcome&)>;
 
 // Runs every task; returns one outcome per task in order. jobs <= 0: the
 // number of cores. A task that throws exits with exit_code_of(error) and
 // its message is passed back through a pipe.
 std::vector<TaskOutcome> run_in_processes(
-    const std::vector<std::function<void()>>& tasks, int jobs);
+    const std::vector<std::function<void()>>& tasks, int jobs,
+    const TaskDone& on_done = nullptr);
 
 }  // namespace rampart::compare

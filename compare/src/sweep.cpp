@@ -1,0 +1,433 @@
+#include "rampart/compare/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "rampart/compare/biaxial_study.hpp"
+#include "rampart/compare/compare_job.hpp"
+#include "rampart/compare/plot.hpp"
+#include "rampart/compare/run_scene.hpp"
+#include "rampart/compare/statistics.hpp"
+#include "rampart/compare/worker_pool.hpp"
+#include "rampart/version.hpp"
+
+namespace rampart::compare {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::optional<json> read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return std::nullopt;
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
+}
+
+// Wall-clock fields vary from run to run; they go to timings.csv.
+bool is_timing(const std::string& name) {
+  const std::string last = name.substr(name.rfind('.') + 1);
+  return last.find("seconds") != std::string::npos || last == "ms_per_step";
+}
+
+// Scalar fields of a summary by dotted name (arrays and the embedded case
+// left out); strings naming a place under the study folder made relative,
+// so the table does not depend on where the study ran.
+void flatten(const json& j, const std::string& prefix, const std::string& out,
+             std::map<std::string, std::string>* fields) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string name =
+        prefix.empty() ? it.key() : prefix + "." + it.key();
+    const json& v = it.value();
+    if (it.key() == "case" && prefix.empty()) continue;
+    if (v.is_object()) {
+      flatten(v, name, out, fields);
+    } else if (v.is_number()) {
+      (*fields)[name] = format_number(v.get<double>());
+    } else if (v.is_boolean()) {
+      (*fields)[name] = v.get<bool>() ? "true" : "false";
+    } else if (v.is_string()) {
+      std::string s = v.get<std::string>();
+      if (!out.empty() && s.rfind(out, 0) == 0) s = s.substr(out.size());
+      (*fields)[name] = s;
+    } else if (v.is_null()) {
+      (*fields)[name] = "";
+    }
+  }
+}
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string line;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (k) line += ',';
+    line += csv_cell(cells[k]);
+  }
+  return line + "\n";
+}
+
+const char* state_name(RunState s) {
+  switch (s) {
+    case RunState::kDone:
+      return "done";
+    case RunState::kFailed:
+      return "failed";
+    default:
+      return "missing";
+  }
+}
+
+std::string duration_text(double s) {
+  char buf[32];
+  if (s < 90)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400)
+    std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+std::optional<double> as_number(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+fs::path run_dir(const fs::path& out, const StudyCase& c) {
+  return out / "runs" / c.hash;
+}
+
+RunState run_state(const fs::path& out, const StudyCase& c) {
+  const auto record = read_json(run_dir(out, c) / "run.json");
+  if (!record || record->value("hash", "") != c.hash) return RunState::kMissing;
+  const std::string status = record->value("status", "");
+  if (status == "failed") return RunState::kFailed;
+  if (status == "done" && read_json(run_dir(out, c) / "summary.json"))
+    return RunState::kDone;
+  return RunState::kMissing;
+}
+
+std::vector<std::size_t> pending_cases(
+    const Study& study, const fs::path& out, bool retry_failed,
+    const std::optional<std::vector<std::size_t>>& subset) {
+  std::vector<std::size_t> all;
+  if (subset) {
+    all = *subset;
+  } else {
+    for (std::size_t k = 0; k < study.cases.size(); ++k) all.push_back(k);
+  }
+  std::vector<std::size_t> out_list;
+  for (std::size_t k : all) {
+    const RunState s = run_state(out, study.cases[k]);
+    if (s == RunState::kMissing || (s == RunState::kFailed && retry_failed))
+      out_list.push_back(k);
+  }
+  std::stable_sort(
+      out_list.begin(), out_list.end(), [&](std::size_t a, std::size_t b) {
+        return study.cases[a].expected_cost > study.cases[b].expected_cost;
+      });
+  return out_list;
+}
+
+void run_study_case(const StudyCase& c, const fs::path& out) {
+  const fs::path dir = run_dir(out, c);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fs::create_directories(dir);
+  // The scene's progress lines would interleave with the other workers'.
+  if (std::freopen((dir / "run.log").c_str(), "w", stderr) == nullptr)
+    throw OutputError((dir / "run.log").string() + ": cannot write");
+  const auto start = std::chrono::steady_clock::now();
+  if (c.resolved.get_string("scene.kind") == "compare") {
+    // One process per run (the sweep's workers are the parallelism), and
+    // one biaxial cache for the whole study.
+    CompareRunOptions o;
+    o.jobs = 1;
+    o.cache = out / "cache";
+    (void)run_compare_job(c.resolved, dir, o);
+  } else {
+    (void)run_scene(c.resolved, dir);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  write_json_atomic(dir / "timing.json", {{"seconds", seconds}});
+}
+
+void record_run(const fs::path& out, const StudyCase& c, int exit_code,
+                const std::string& message, double seconds) {
+  const fs::path dir = run_dir(out, c);
+  fs::create_directories(dir);
+  json r = {{"hash", c.hash},
+            {"status", exit_code == 0 ? "done" : "failed"},
+            {"exit_code", exit_code},
+            {"message", message},
+            {"rampart_version", kVersion}};
+  if (std::isfinite(seconds)) r["seconds"] = seconds;
+  write_json_atomic(dir / "run.json", r);
+}
+
+json run_sweep(const Study& study, const fs::path& out,
+               const SweepOptions& options) {
+  prepare_output_dir(out);
+  std::optional<std::vector<std::size_t>> subset;
+  if (options.shard) subset = shard_cases(study.cases.size(), *options.shard);
+  const std::vector<std::size_t> todo =
+      pending_cases(study, out, options.retry_failed, subset);
+  const std::size_t total = subset ? subset->size() : study.cases.size();
+  std::size_t done = total - todo.size(), failed = 0, ran = 0;
+  for (std::size_t k = 0; k < study.cases.size(); ++k)
+    if ((!subset || std::count(subset->begin(), subset->end(), k)) &&
+        run_state(out, study.cases[k]) == RunState::kFailed &&
+        !options.retry_failed)
+      ++failed;
+  if (failed > done) failed = done;
+  double cost_todo = 0, cost_done = 0;
+  for (std::size_t k : todo) cost_todo += study.cases[k].expected_cost;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t k : todo)
+    tasks.push_back([&, k] { run_study_case(study.cases[k], out); });
+  auto progress = [&] {
+    if (options.quiet) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
+    std::string left = "";
+    if (cost_done > 0 && cost_todo > cost_done)
+      left = ", ~" +
+             duration_text(elapsed * (cost_todo - cost_done) / cost_done) +
+             " left";
+    std::fprintf(stderr, "rampart: sweep %zu/%zu done, %zu failed%s\n", done,
+                 total, failed, left.c_str());
+  };
+  progress();
+  (void)run_in_processes(
+      tasks, options.jobs, [&](std::size_t t, const TaskOutcome& o) {
+        const StudyCase& c = study.cases[todo[t]];
+        const auto timing = read_json(run_dir(out, c) / "timing.json");
+        record_run(out, c, o.exit_code, o.message,
+                   timing ? timing->value("seconds", NAN) : NAN);
+        ++done;
+        ++ran;
+        if (o.exit_code != 0) ++failed;
+        cost_done += c.expected_cost;
+        progress();
+      });
+  json summary = {{"cases", total},
+                  {"ran", ran},
+                  {"done", done - failed},
+                  {"failed", failed}};
+  if (!options.shard) (void)collect_study(study, out);
+  return summary;
+}
+
+json collect_study(const Study& study, const fs::path& out) {
+  prepare_output_dir(out);
+  const std::string prefix =
+      fs::absolute(out).lexically_normal().string() + "/";
+  std::vector<std::map<std::string, std::string>> rows;
+  std::vector<RunState> states;
+  std::set<std::string> names, timing_names;
+  for (const StudyCase& c : study.cases) {
+    const RunState s = run_state(out, c);
+    states.push_back(s);
+    std::map<std::string, std::string> f;
+    if (s == RunState::kDone) {
+      const json summary = *read_json(run_dir(out, c) / "summary.json");
+      flatten(summary, "", prefix, &f);
+    }
+    for (const auto& [k, v] : f)
+      (is_timing(k) ? timing_names : names).insert(k);
+    rows.push_back(std::move(f));
+  }
+  std::vector<std::string> header = {"hash"};
+  for (const StudyAxis& a : study.axes) header.push_back(a.key);
+  for (const char* h : {"status", "exit_code", "error"}) header.push_back(h);
+  for (const std::string& n : names) header.push_back(n);
+  std::string csv = csv_line(header);
+  std::vector<std::string> th = {"hash", "status", "run_seconds"};
+  for (const std::string& n : timing_names) th.push_back(n);
+  std::string timings = csv_line(th);
+  std::size_t n_done = 0, n_failed = 0, n_missing = 0;
+  for (std::size_t k = 0; k < study.cases.size(); ++k) {
+    const StudyCase& c = study.cases[k];
+    const auto record = read_json(run_dir(out, c) / "run.json");
+    std::vector<std::string> cells = {c.hash};
+    for (const std::string& v : c.values) cells.push_back(v);
+    cells.push_back(state_name(states[k]));
+    const bool recorded = states[k] != RunState::kMissing && record;
+    cells.push_back(recorded ? std::to_string(record->value("exit_code", 0))
+                             : "");
+    cells.push_back(
+        states[k] == RunState::kFailed ? record->value("message", "") : "");
+    for (const std::string& n : names) {
+      const auto it = rows[k].find(n);
+      cells.push_back(it == rows[k].end() ? "" : it->second);
+    }
+    csv += csv_line(cells);
+    std::vector<std::string> tc = {c.hash, state_name(states[k]),
+                                   recorded && record->contains("seconds")
+                                       ? format_number((*record)["seconds"])
+                                       : ""};
+    for (const std::string& n : timing_names) {
+      const auto it = rows[k].find(n);
+      tc.push_back(it == rows[k].end() ? "" : it->second);
+    }
+    timings += csv_line(tc);
+    n_done += states[k] == RunState::kDone;
+    n_failed += states[k] == RunState::kFailed;
+    n_missing += states[k] == RunState::kMissing;
+  }
+  write_file_atomic(out / "study.csv", csv);
+  write_file_atomic(out / "timings.csv", timings);
+
+  // Report figures: each y field against x, one line per value of the
+  // other axes (the seed axis averaged, 95 % interval over it).
+  json figures = json::array();
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+      "<title>rampart study</title><style>body{font-family:sans-serif;"
+      "max-width:60rem;margin:1.5rem auto;padding:0 1rem}svg{max-width:100%;"
+      "height:auto}</style></head><body>\n<h1>Study " +
+      study.file.filename().string() + "</h1>\n<p>" +
+      std::to_string(study.cases.size()) + " cases: " + std::to_string(n_done) +
+      " done, " + std::to_string(n_failed) + " failed, " +
+      std::to_string(n_missing) + " not run. Table: study.csv.</p>\n";
+  if (!study.report.x.empty()) {
+    std::size_t x_axis = 0, seed_axis = study.axes.size();
+    for (std::size_t a = 0; a < study.axes.size(); ++a) {
+      if (study.axes[a].key == study.report.x) x_axis = a;
+      if (study.axes[a].key == "scene.seed") seed_axis = a;
+    }
+    for (const std::string& y : study.report.y) {
+      // Line key: the values of every axis but x and the seed.
+      std::map<std::string, std::map<double, std::vector<double>>> lines;
+      for (std::size_t k = 0; k < study.cases.size(); ++k) {
+        const auto it = rows[k].find(y);
+        if (it == rows[k].end()) continue;
+        const auto yv = as_number(it->second);
+        const auto xv = as_number(study.cases[k].values[x_axis]);
+        if (!yv || !xv) continue;
+        std::string key;
+        for (std::size_t a = 0; a < study.axes.size(); ++a)
+          if (a != x_axis && a != seed_axis)
+            key += (key.empty() ? "" : ", ") + study.axes[a].key + " = " +
+                   study.cases[k].values[a];
+        lines[key][*xv].push_back(*yv);
+      }
+      Plot plot;
+      plot.title = y + " against " + study.report.x;
+      plot.x_label = study.report.x;
+      plot.y_label = y;
+      plot.y_from_zero = false;
+      static const Colour palette[] = {{0.12, 0.47, 0.71}, {0.85, 0.37, 0.01},
+                                       {0.11, 0.62, 0.47}, {0.46, 0.44, 0.70},
+                                       {0.91, 0.16, 0.54}, {0.40, 0.65, 0.12}};
+      int colour = 0;
+      for (const auto& [key, points] : lines) {
+        PlotSeries s;
+        s.label = key.empty() ? y : key;
+        s.marker = Marker::kDisc;
+        s.colour = palette[colour++ % 6];
+        for (const auto& [xv, ys] : points) {
+          const MeanInterval m = mean_interval(ys);
+          s.x.push_back(xv);
+          s.y.push_back(m.mean);
+          s.y_low.push_back(m.low());
+          s.y_high.push_back(m.high());
+        }
+        plot.series.push_back(std::move(s));
+      }
+      std::string stem = "study_" + y;
+      std::replace(stem.begin(), stem.end(), '.', '_');
+      write_plot(plot, out / stem);
+      figures.push_back(stem + ".png");
+      const std::string svg = plot_svg(plot);
+      html += svg.substr(std::min(svg.size(), svg.find("<svg"))) + "\n";
+    }
+  }
+  html += "</body></html>\n";
+  write_file_atomic(out / "study_report.html", html);
+
+  json summary = {{"study", study.file.string()},
+                  {"cases", study.cases.size()},
+                  {"done", n_done},
+                  {"failed", n_failed},
+                  {"missing", n_missing},
+                  {"figures", figures},
+                  {"rampart_version", kVersion}};
+  // A biaxial study: the small-strain fits over its finished runs.
+  if (!study.cases.empty() &&
+      study.cases[0].resolved.get_string("scene.kind") == "biaxial" &&
+      n_done > 0) {
+    std::vector<fs::path> done;
+    for (std::size_t k = 0; k < study.cases.size(); ++k)
+      if (states[k] == RunState::kDone)
+        done.push_back(run_dir(out, study.cases[k]));
+    try {
+      (void)run_biaxial_study(done, out / "biaxial");
+      summary["biaxial_study"] = "biaxial/summary.json";
+    } catch (const std::exception& e) {
+      summary["biaxial_study_error"] = e.what();
+    }
+  }
+  write_json_atomic(out / "summary.json", summary);
+  return summary;
+}
+
+std::string slurm_script(const Study& study, const fs::path& study_file,
+                         const fs::path& out, const fs::path& rampart_binary) {
+  const std::size_t cases = study.cases.size();
+  const std::size_t n =
+      study.slurm.tasks > 0
+          ? std::min<std::size_t>(cases,
+                                  static_cast<std::size_t>(study.slurm.tasks))
+          : cases;
+  const fs::path abs_out = fs::absolute(out).lexically_normal();
+  std::string s = "#!/bin/bash\n";
+  s += "# rampart sweep as a Slurm job array: task i of " + std::to_string(n) +
+       " runs shard i/" + std::to_string(n) + " of the study's " +
+       std::to_string(cases) +
+       " cases. Assemble the study afterwards with\n#   " +
+       rampart_binary.string() + " sweep " +
+       fs::absolute(study_file).lexically_normal().string() +
+       " --collect --out " + abs_out.string() + "\n";
+  s += "#SBATCH --job-name=rampart-" + study_file.stem().string() + "\n";
+  s += "#SBATCH --array=0-" + std::to_string(n == 0 ? 0 : n - 1) + "\n";
+  s += "#SBATCH --ntasks=1\n";
+  s += "#SBATCH --cpus-per-task=" + std::to_string(study.slurm.cpus_per_task) +
+       "\n";
+  s += "#SBATCH --mem=" + study.slurm.mem + "\n";
+  s += "#SBATCH --time=" + study.slurm.time + "\n";
+  if (!study.slurm.partition.empty())
+    s += "#SBATCH --partition=" + study.slurm.partition + "\n";
+  s += "#SBATCH --output=" + (abs_out / "slurm" / "%A_%a.out").string() + "\n";
+  s += "exec " + fs::absolute(rampart_binary).lexically_normal().string() +
+       " sweep " + fs::absolute(study_file).lexically_normal().string() +
+       " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(n) + "\" --jobs " +
+       std::to_string(study.slurm.cpus_per_task) + " --out " +
+       abs_out.string() + "\n";
+  return s;
+}
+
+}  // namespace rampart::compare
