@@ -34,12 +34,19 @@ rampart_test(test_compare compare
   compare/test_design_check.cpp
   compare/test_strength_source.cpp
   compare/test_field_maps.cpp
+  compare/test_study.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_compare rampart)
 target_link_libraries(test_compare PRIVATE PkgConfig::CAIRO)
+
+# Parameter studies: local, resumed, MPI ranks and Slurm shards.
+rampart_test(test_sweep sweep compare/test_sweep.cpp)
+target_compile_definitions(test_sweep PRIVATE
+  RAMPART_BINARY="$<TARGET_FILE:rampart>")
+add_dependencies(test_sweep rampart)
 
 set(RAMPART_TEST_LIBS rampart_dlo)
 rampart_test(test_dlo dlo

@@ -173,15 +173,20 @@ void run_study_case(const StudyCase& c, const fs::path& out) {
   write_json_atomic(dir / "timing.json", {{"seconds", seconds}});
 }
 
+int next_attempt(const fs::path& out, const StudyCase& c) {
+  const auto record = read_json(run_dir(out, c) / "run.json");
+  if (!record || record->value("hash", "") != c.hash) return 1;
+  return record->value("attempt", 1) + 1;
+}
+
 void record_run(const fs::path& out, const StudyCase& c, int exit_code,
-                const std::string& message, double seconds) {
+                const std::string& message, double seconds, int attempt) {
   const fs::path dir = run_dir(out, c);
   fs::create_directories(dir);
-  json r = {{"hash", c.hash},
-            {"status", exit_code == 0 ? "done" : "failed"},
-            {"exit_code", exit_code},
-            {"message", message},
-            {"rampart_version", kVersion}};
+  json r = {
+      {"hash", c.hash},         {"status", exit_code == 0 ? "done" : "failed"},
+      {"exit_code", exit_code}, {"message", message},
+      {"attempt", attempt},     {"rampart_version", kVersion}};
   if (std::isfinite(seconds)) r["seconds"] = seconds;
   write_json_atomic(dir / "run.json", r);
 }
@@ -205,8 +210,11 @@ json run_sweep(const Study& study, const fs::path& out,
   for (std::size_t k : todo) cost_todo += study.cases[k].expected_cost;
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::function<void()>> tasks;
-  for (std::size_t k : todo)
+  std::vector<int> attempts;
+  for (std::size_t k : todo) {
+    attempts.push_back(next_attempt(out, study.cases[k]));
     tasks.push_back([&, k] { run_study_case(study.cases[k], out); });
+  }
   auto progress = [&] {
     if (options.quiet) return;
     const double elapsed =
@@ -226,7 +234,7 @@ json run_sweep(const Study& study, const fs::path& out,
         const StudyCase& c = study.cases[todo[t]];
         const auto timing = read_json(run_dir(out, c) / "timing.json");
         record_run(out, c, o.exit_code, o.message,
-                   timing ? timing->value("seconds", NAN) : NAN);
+                   timing ? timing->value("seconds", NAN) : NAN, attempts[t]);
         ++done;
         ++ran;
         if (o.exit_code != 0) ++failed;

@@ -111,7 +111,9 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
   std::deque<std::size_t> queue;
   for (std::size_t k : pending_cases(study, out, retry_failed))
     queue.push_back(k);
-  std::vector<int> handed(study.cases.size(), 0);
+  std::vector<int> handed(study.cases.size(), 0),
+      attempts(study.cases.size(), 1);
+  for (std::size_t k : queue) attempts[k] = next_attempt(out, study.cases[k]);
   std::size_t ran = 0, failed = 0, outstanding = 0;
   const std::size_t total = study.cases.size(), todo = queue.size();
   auto record = [&](std::size_t k, const TaskOutcome& o) {
@@ -121,7 +123,7 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
       return;
     }
     record_run(out, study.cases[k], o.exit_code, o.message,
-               run_seconds(out, study.cases[k]));
+               run_seconds(out, study.cases[k]), attempts[k]);
     ++ran;
     if (o.exit_code != 0) ++failed;
     std::fprintf(stderr, "rampart: sweep %zu/%zu runs done, %zu failed\n", ran,

@@ -11,39 +11,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_helpers.hpp"
+
 namespace fs = std::filesystem;
 
-namespace {
-
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-CliRun rampart(const std::string& args) {
-  const std::string cmd = std::string(RAMPART_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rampart_cli_" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
-}  // namespace
+using namespace rampart_test;
 
 TEST(Cli, VersionAndHelp) {
   const CliRun v = rampart("--version");
