@@ -11,7 +11,8 @@ APT_PACKAGES := g++ cmake make pkg-config clang-format \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
   libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev \
-  libcairo2-dev chromium libopenmpi-dev openmpi-bin
+  libcairo2-dev chromium libopenmpi-dev openmpi-bin \
+  slurmctld slurmd slurm-client munge
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

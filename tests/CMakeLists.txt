@@ -45,7 +45,8 @@ target_link_libraries(test_compare PRIVATE PkgConfig::CAIRO)
 # Parameter studies: local, resumed, MPI ranks and Slurm shards.
 rampart_test(test_sweep sweep compare/test_sweep.cpp)
 target_compile_definitions(test_sweep PRIVATE
-  RAMPART_BINARY="$<TARGET_FILE:rampart>")
+  RAMPART_BINARY="$<TARGET_FILE:rampart>"
+  RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_sweep rampart)
 
 set(RAMPART_TEST_LIBS rampart_dlo)

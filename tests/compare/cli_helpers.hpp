@@ -19,10 +19,9 @@ struct CliRun {
   std::string out;  // stdout and stderr together
 };
 
-// `prefix` goes before the binary (e.g. "mpirun -n 2").
-inline CliRun run_command(const std::string& prefix, const std::string& args) {
-  const std::string cmd =
-      prefix + std::string(RAMPART_BINARY) + " " + args + " 2>&1";
+// A shell command line, its output and exit code.
+inline CliRun run_shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CliRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -31,6 +30,11 @@ inline CliRun run_command(const std::string& prefix, const std::string& args) {
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// `prefix` goes before the binary (e.g. "mpirun -n 2 ").
+inline CliRun run_command(const std::string& prefix, const std::string& args) {
+  return run_shell(prefix + std::string(RAMPART_BINARY) + " " + args);
 }
 
 inline CliRun rampart(const std::string& args) { return run_command("", args); }

@@ -205,6 +205,50 @@ TEST(Sweep, MpiRanksAndSlurmShardsGiveTheLocalTable) {
   EXPECT_NE(script.find("#SBATCH --cpus-per-task=1"), std::string::npos);
 }
 
+// A real single-node Slurm (Debian's slurmctld, slurmd and munge, started
+// here on localhost) runs the emitted array script of four tasks over the
+// eight cases; --collect gives the local table.
+TEST(Sweep, SlurmRunsTheEmittedArrayScript) {
+  const fs::path d = study_dir("slurm_real", std::string(kEight) + R"(
+[slurm]
+tasks = 4
+mem = "500M"
+time = "00:10:00"
+)");
+  const std::string study = (d / "study.toml").string();
+  ASSERT_EQ(rampart("sweep " + study + " --out " + (d / "local").string()).code,
+            0);
+  const std::string cluster =
+      (fs::temp_directory_path() / "rampart_slurm").string();
+  const std::string script =
+      std::string(RAMPART_SOURCE_DIR) + "/tests/slurm/local_slurm.sh";
+  const CliRun started = run_shell(script + " start " + cluster);
+  ASSERT_EQ(started.code, 0) << started.out;
+  // Its last line is the configuration to use.
+  std::string conf = started.out;
+  while (!conf.empty() && conf.back() == '\n') conf.pop_back();
+  conf = conf.substr(conf.rfind('\n') + 1);
+  const std::string env = "SLURM_CONF=" + conf + " ";
+  const fs::path out = d / "cluster";
+  ASSERT_EQ(
+      rampart("sweep " + study + " --emit-slurm --out " + out.string()).code,
+      0);
+  EXPECT_NE(read_text(out / "sweep.sbatch").find("#SBATCH --array=0-3"),
+            std::string::npos);
+  const CliRun sb = run_shell(env + "timeout 600 sbatch --wait " +
+                              (out / "sweep.sbatch").string());
+  const CliRun collect =
+      rampart("sweep " + study + " --collect --out " + out.string());
+  std::system((script + " stop " + cluster).c_str());
+  ASSERT_EQ(sb.code, 0) << sb.out;
+  ASSERT_EQ(collect.code, 0) << collect.out;
+  EXPECT_EQ(read_text(out / "study.csv"), read_text(d / "local" / "study.csv"));
+  int logs = 0;
+  for (const auto& e : fs::directory_iterator(out / "slurm"))
+    logs += e.path().extension() == ".out";
+  EXPECT_EQ(logs, 4);
+}
+
 TEST(Sweep, InvalidStudyExitsTwoNamingTheField) {
   const fs::path d = study_dir("bad", R"([study]
 base = "base.toml"
