@@ -28,6 +28,7 @@ add_library(rampart_compare STATIC
   src/study.cpp
   src/sweep.cpp
   src/sweep_mpi.cpp
+  src/study_report.cpp
   src/friction_series.cpp
   src/particle_map.cpp
   src/map_frame.cpp

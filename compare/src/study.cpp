@@ -198,9 +198,11 @@ Study load_study(const fs::path& file) {
     if (const auto* y = r->get_as<toml::array>("y"))
       for (const toml::node& n : *y)
         if (n.is_string()) s.report.y.push_back(**n.as_string());
-    for (const std::string& k : {s.report.x, s.report.group})
-      if (!k.empty() && !keys.count(k))
-        throw study_error(file, "report", k + " is not an axis of the study");
+    // x is an axis or a summary field (e.g. void_ratio_initial); the
+    // group is an axis.
+    if (!s.report.group.empty() && !keys.count(s.report.group))
+      throw study_error(file, "report.group",
+                        s.report.group + " is not an axis of the study");
     if (!s.report.x.empty() && s.report.y.empty())
       throw study_error(file, "report.y", "name at least one summary field");
   }

@@ -10,11 +10,10 @@
 
 #include "rampart/compare/biaxial_study.hpp"
 #include "rampart/compare/compare_job.hpp"
-#include "rampart/compare/plot.hpp"
 #include "rampart/compare/run_scene.hpp"
-#include "rampart/compare/statistics.hpp"
 #include "rampart/compare/worker_pool.hpp"
 #include "rampart/version.hpp"
+#include "study_report.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -100,14 +99,6 @@ std::string duration_text(double s) {
   else
     std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
-}
-
-std::optional<double> as_number(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') return std::nullopt;
-  return v;
 }
 
 }  // namespace
@@ -309,73 +300,12 @@ json collect_study(const Study& study, const fs::path& out) {
   write_file_atomic(out / "study.csv", csv);
   write_file_atomic(out / "timings.csv", timings);
 
-  // Report figures: each y field against x, one line per value of the
-  // other axes (the seed axis averaged, 95 % interval over it).
-  json figures = json::array();
-  std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-      "<title>rampart study</title><style>body{font-family:sans-serif;"
-      "max-width:60rem;margin:1.5rem auto;padding:0 1rem}svg{max-width:100%;"
-      "height:auto}</style></head><body>\n<h1>Study " +
-      study.file.filename().string() + "</h1>\n<p>" +
+  const json figures = write_study_report(
+      study, rows,
       std::to_string(study.cases.size()) + " cases: " + std::to_string(n_done) +
-      " done, " + std::to_string(n_failed) + " failed, " +
-      std::to_string(n_missing) + " not run. Table: study.csv.</p>\n";
-  if (!study.report.x.empty()) {
-    std::size_t x_axis = 0, seed_axis = study.axes.size();
-    for (std::size_t a = 0; a < study.axes.size(); ++a) {
-      if (study.axes[a].key == study.report.x) x_axis = a;
-      if (study.axes[a].key == "scene.seed") seed_axis = a;
-    }
-    for (const std::string& y : study.report.y) {
-      // Line key: the values of every axis but x and the seed.
-      std::map<std::string, std::map<double, std::vector<double>>> lines;
-      for (std::size_t k = 0; k < study.cases.size(); ++k) {
-        const auto it = rows[k].find(y);
-        if (it == rows[k].end()) continue;
-        const auto yv = as_number(it->second);
-        const auto xv = as_number(study.cases[k].values[x_axis]);
-        if (!yv || !xv) continue;
-        std::string key;
-        for (std::size_t a = 0; a < study.axes.size(); ++a)
-          if (a != x_axis && a != seed_axis)
-            key += (key.empty() ? "" : ", ") + study.axes[a].key + " = " +
-                   study.cases[k].values[a];
-        lines[key][*xv].push_back(*yv);
-      }
-      Plot plot;
-      plot.title = y + " against " + study.report.x;
-      plot.x_label = study.report.x;
-      plot.y_label = y;
-      plot.y_from_zero = false;
-      static const Colour palette[] = {{0.12, 0.47, 0.71}, {0.85, 0.37, 0.01},
-                                       {0.11, 0.62, 0.47}, {0.46, 0.44, 0.70},
-                                       {0.91, 0.16, 0.54}, {0.40, 0.65, 0.12}};
-      int colour = 0;
-      for (const auto& [key, points] : lines) {
-        PlotSeries s;
-        s.label = key.empty() ? y : key;
-        s.marker = Marker::kDisc;
-        s.colour = palette[colour++ % 6];
-        for (const auto& [xv, ys] : points) {
-          const MeanInterval m = mean_interval(ys);
-          s.x.push_back(xv);
-          s.y.push_back(m.mean);
-          s.y_low.push_back(m.low());
-          s.y_high.push_back(m.high());
-        }
-        plot.series.push_back(std::move(s));
-      }
-      std::string stem = "study_" + y;
-      std::replace(stem.begin(), stem.end(), '.', '_');
-      write_plot(plot, out / stem);
-      figures.push_back(stem + ".png");
-      const std::string svg = plot_svg(plot);
-      html += svg.substr(std::min(svg.size(), svg.find("<svg"))) + "\n";
-    }
-  }
-  html += "</body></html>\n";
-  write_file_atomic(out / "study_report.html", html);
+          " done, " + std::to_string(n_failed) + " failed, " +
+          std::to_string(n_missing) + " not run.",
+      out);
 
   json summary = {{"study", study.file.string()},
                   {"cases", study.cases.size()},

@@ -168,11 +168,11 @@ TEST(Study, BadStudiesNameTheField) {
                                         "values = [1.5]\n"))
                 .find("scene.seed"),
             std::string::npos);
-  EXPECT_NE(
-      error_of(write_study("e6", kBase,
-                           head + "[report]\nx = \"dlo.phi\"\ny = [\"K\"]\n"))
-          .find("not an axis"),
-      std::string::npos);
+  EXPECT_NE(error_of(write_study("e6", kBase,
+                                 head + "[report]\nx = \"K\"\ny = [\"K\"]\n"
+                                        "group = \"dlo.phi\"\n"))
+                .find("report.group"),
+            std::string::npos);
   EXPECT_NE(error_of(write_study("e7", kBase,
                                  head + "[[axis]]\nkey = \"dlo.phi\"\n"
                                         "values = [30, 30.0]\n"))

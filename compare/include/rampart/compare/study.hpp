@@ -11,9 +11,10 @@
 //   key = "wall.friction"        # any case key, dotted as for --set
 //   values = [0.0, 0.15, 0.3]    # or from/to/step, or from/to/count[/log]
 //   [report]                     # the study report (optional)
-//   x = "wall.friction"          # an axis key
+//   x = "wall.friction"          # an axis key, or a summary field
 //   y = ["K_peak", "K_critical"] # summary fields, dotted when nested
-//   group = "wall.condition"     # one line per value of this axis
+//   group = "wall.condition"     # with a summary-field x: one series per
+//                                # value of this axis
 //   [slurm]                      # per-task resources of --emit-slurm
 //   time = "04:00:00"
 //   cpus_per_task = 1
