@@ -193,7 +193,10 @@ Study load_study(const fs::path& file) {
     if (!keys.insert(a.key).second)
       throw study_error(file, "axis", a.key + " is given twice");
   if (const auto* r = doc.get_as<toml::table>("report")) {
-    if (const auto* x = r->get_as<std::string>("x")) s.report.x = **x;
+    if (const auto* x = r->get_as<std::string>("x")) s.report.x = {**x};
+    if (const auto* xs = r->get_as<toml::array>("x"))
+      for (const toml::node& n : *xs)
+        if (n.is_string()) s.report.x.push_back(**n.as_string());
     if (const auto* g = r->get_as<std::string>("group")) s.report.group = **g;
     if (const auto* y = r->get_as<toml::array>("y"))
       for (const toml::node& n : *y)
@@ -203,6 +206,12 @@ Study load_study(const fs::path& file) {
     if (!s.report.group.empty() && !keys.count(s.report.group))
       throw study_error(file, "report.group",
                         s.report.group + " is not an axis of the study");
+    for (const auto& [k, v] : *r) {
+      static const std::set<std::string> known = {"x", "y", "group"};
+      if (!known.count(std::string(k.str())))
+        throw study_error(file, "report." + std::string(k.str()),
+                          "unknown field (x, y, group)");
+    }
     if (!s.report.x.empty() && s.report.y.empty())
       throw study_error(file, "report.y", "name at least one summary field");
   }

@@ -116,13 +116,13 @@ nlohmann::json write_study_report(
   // per run, one series per value of the group axis).
   nlohmann::json figures = nlohmann::json::array();
   std::string svgs;
-  const int x_axis = axis_index(study, study.report.x);
   const int group = axis_index(study, study.report.group);
   static const Colour palette[] = {{0.12, 0.47, 0.71}, {0.85, 0.37, 0.01},
                                    {0.11, 0.62, 0.47}, {0.46, 0.44, 0.70},
                                    {0.91, 0.16, 0.54}, {0.40, 0.65, 0.12}};
-  if (!study.report.x.empty())
+  for (const std::string& x : study.report.x)
     for (const std::string& y : study.report.y) {
+      const int x_axis = axis_index(study, x);
       std::vector<int> line_axes;
       if (x_axis >= 0) {
         for (int a : others)
@@ -137,8 +137,7 @@ nlohmann::json write_study_report(
         std::optional<double> xv;
         if (x_axis >= 0) {
           xv = number(study.cases[k].values[x_axis]);
-        } else if (const auto xi = fields[k].find(study.report.x);
-                   xi != fields[k].end()) {
+        } else if (const auto xi = fields[k].find(x); xi != fields[k].end()) {
           xv = number(xi->second);
         }
         const auto yv = number(yi->second);
@@ -146,8 +145,8 @@ nlohmann::json write_study_report(
         lines[label_of(study, study.cases[k], line_axes)][*xv].push_back(*yv);
       }
       Plot plot;
-      plot.title = y + " against " + study.report.x;
-      plot.x_label = study.report.x;
+      plot.title = y + " against " + x;
+      plot.x_label = x;
       plot.y_label = y;
       plot.y_from_zero = false;
       int colour = 0;
@@ -168,7 +167,8 @@ nlohmann::json write_study_report(
           }
         plot.series.push_back(std::move(s));
       }
-      std::string stem = "study_" + y;
+      std::string stem =
+          "study_" + y + (study.report.x.size() > 1 ? "_vs_" + x : "");
       std::replace(stem.begin(), stem.end(), '.', '_');
       write_plot(plot, out / stem);
       figures.push_back(stem + ".png");

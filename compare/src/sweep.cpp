@@ -318,10 +318,24 @@ json collect_study(const Study& study, const fs::path& out) {
   if (!study.cases.empty() &&
       study.cases[0].resolved.get_string("scene.kind") == "biaxial" &&
       n_done > 0) {
+    // A small-strain run without a positive G0 (a sample that gave way
+    // within the first 0.002 %) has no stiffness to fit: left out, named.
     std::vector<fs::path> done;
-    for (std::size_t k = 0; k < study.cases.size(); ++k)
-      if (states[k] == RunState::kDone)
-        done.push_back(run_dir(out, study.cases[k]));
+    json excluded = json::array();
+    for (std::size_t k = 0; k < study.cases.size(); ++k) {
+      if (states[k] != RunState::kDone) continue;
+      const auto g0 = rows[k].find("G0");
+      const auto protocol = rows[k].find("protocol");
+      if (protocol != rows[k].end() && protocol->second == "small-strain" &&
+          g0 != rows[k].end() &&
+          !(std::strtod(g0->second.c_str(), nullptr) > 0)) {
+        excluded.push_back({{"hash", study.cases[k].hash},
+                            {"reason", "G0 = " + g0->second + " <= 0"}});
+        continue;
+      }
+      done.push_back(run_dir(out, study.cases[k]));
+    }
+    summary["biaxial_excluded"] = excluded;
     try {
       (void)run_biaxial_study(done, out / "biaxial");
       summary["biaxial_study"] = "biaxial/summary.json";

@@ -179,3 +179,16 @@ TEST(Study, BadStudiesNameTheField) {
                 .find("same case"),
             std::string::npos);
 }
+
+// Every shipped study loads and expands (quick and full).
+TEST(Study, ShippedStudiesLoad) {
+  int n = 0;
+  for (const auto& e :
+       fs::directory_iterator(fs::path(RAMPART_SOURCE_DIR) / "cases/studies")) {
+    if (e.path().extension() != ".toml") continue;
+    const Study s = load_study(e.path());
+    EXPECT_FALSE(s.cases.empty()) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 12);
+}

@@ -11,7 +11,8 @@
 //   key = "wall.friction"        # any case key, dotted as for --set
 //   values = [0.0, 0.15, 0.3]    # or from/to/step, or from/to/count[/log]
 //   [report]                     # the study report (optional)
-//   x = "wall.friction"          # an axis key, or a summary field
+//   x = "wall.friction"          # an axis key or a summary field (or a
+//                                # list of them: one figure per x and y)
 //   y = ["K_peak", "K_critical"] # summary fields, dotted when nested
 //   group = "wall.condition"     # with a summary-field x: one series per
 //                                # value of this axis
@@ -41,7 +42,7 @@ struct StudyAxis {
 };
 
 struct StudyReportSpec {
-  std::string x;  // empty: no report figures
+  std::vector<std::string> x;  // empty: no report figures
   std::vector<std::string> y;
   std::string group;
 };
