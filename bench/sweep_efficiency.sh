@@ -37,6 +37,19 @@ rm -rf "$out/reference"
 "$bin" sweep "$study" --jobs 2 --out "$out/reference" >/dev/null 2>&1
 cp "$out/reference/study.csv" "$out/reference.csv"
 
+# The machine's own ceiling for this work: one run alone against two
+# copies of it at once (Box2D runs share caches and memory bandwidth).
+one_case() {
+  "$bin" run cases/wall.toml --set wall.height_particles=6 \
+    --set wall.travel=0.03 --set wall.friction=0.3 --out "$out/ceiling_$1" \
+    >/dev/null 2>&1
+}
+t0=$(date +%s.%N); one_case a; t1=$(date +%s.%N)
+one_case b & one_case c & wait
+t2=$(date +%s.%N)
+alone=$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')
+pair=$(awk -v a="$t1" -v b="$t2" 'BEGIN {print b - a}')
+
 declare -A runs
 for r in $(seq "$repeats"); do
   runs[local1]+="$(time_one local1 "$bin" sweep "$study" --jobs 1)"$'\n'
@@ -52,4 +65,7 @@ for k in local1 local2 mpi2; do
   eff=$(awk -v a="$t1" -v p="$p" -v b="$tm" 'BEGIN {print 100 * a / (p * b)}')
   printf '%-22s %8d %9.1f %10.1f%%\n' "$k" "$p" "$tm" "$eff"
 done
-echo "(16 runs of $study, $repeats repeats each, medians; efficiency = T1 / (p Tp))"
+printf '%-22s %8d %9.1f %10.1f%%\n' "ceiling: 2 copies of 1" 2 "$pair" \
+  "$(awk -v a="$alone" -v b="$pair" 'BEGIN {print 100 * a / b}')"
+echo "(16 runs of $study, $repeats repeats each, medians; efficiency = T1 / (p Tp);"
+echo " the ceiling row: one run of the study alone took ${alone} s, two copies at once ${pair} s)"

@@ -1,6 +1,5 @@
 #include "rampart/compare/strength_source.hpp"
 
-#include <cstdint>
 #include <cstdio>
 #include <fstream>
 
@@ -30,15 +29,7 @@ Case biaxial_case_for(const Case& c) {
 
 std::string biaxial_content_hash(const Case& c) {
   // nlohmann::json objects keep their keys sorted, so dump() is canonical.
-  const std::string text = biaxial_inputs(c.to_json()).dump();
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return fnv1a_hex(biaxial_inputs(c.to_json()).dump());
 }
 
 namespace {

@@ -115,22 +115,11 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
   return axis;
 }
 
-std::string fnv_hex(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 }  // namespace
 
 std::string case_content_hash(const Case& c) {
   // nlohmann::json objects keep their keys sorted: dump() is canonical.
-  return fnv_hex(c.to_json().dump());
+  return fnv1a_hex(c.to_json().dump());
 }
 
 Study load_study(const fs::path& file) {

@@ -1,6 +1,7 @@
 #include "study_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "rampart/compare/output.hpp"
@@ -50,10 +51,10 @@ std::string label_of(const Study& s, const StudyCase& c,
 
 }  // namespace
 
-nlohmann::json write_study_report(
-    const Study& study,
-    const std::vector<std::map<std::string, std::string>>& fields,
-    const std::string& status_line, const std::filesystem::path& out) {
+nlohmann::json write_study_report(const Study& study, const Fields& fields,
+                                  const std::string& status_line,
+                                  const std::vector<NamedPlot>& extra,
+                                  const std::filesystem::path& out) {
   const int seed = axis_index(study, "scene.seed");
   std::vector<int> others;  // every axis but the seed
   for (int a = 0; a < static_cast<int>(study.axes.size()); ++a)
@@ -176,6 +177,12 @@ nlohmann::json write_study_report(
       svgs += svg.substr(std::min(svg.size(), svg.find("<svg"))) + "\n";
     }
 
+  for (const NamedPlot& p : extra) {
+    write_plot(p.plot, out / p.stem);
+    figures.push_back(p.stem + ".png");
+    const std::string svg = plot_svg(p.plot);
+    svgs += svg.substr(std::min(svg.size(), svg.find("<svg"))) + "\n";
+  }
   const std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
       "<title>rampart study</title><style>body{font-family:sans-serif;"
@@ -189,6 +196,87 @@ nlohmann::json write_study_report(
       "</body></html>\n";
   write_file_atomic(out / "study_report.html", html);
   return figures;
+}
+
+std::vector<NamedPlot> small_strain_fit_plots(const Study& study,
+                                              const Fields& fields,
+                                              const nlohmann::json& fits) {
+  // Per confining pressure: (e, Mn, G0) of each run with a G0.
+  struct Point {
+    double e, mn, g0;
+  };
+  std::map<double, std::vector<Point>> by_pressure;
+  for (std::size_t k = 0; k < study.cases.size(); ++k) {
+    auto get = [&](const char* name) -> std::optional<double> {
+      const auto it = fields[k].find(name);
+      return it == fields[k].end() ? std::nullopt : number(it->second);
+    };
+    const auto g0 = get("G0"), e = get("void_ratio_initial"),
+               mn = get("coordination_initial");
+    if (!g0 || !(*g0 > 0) || !e || !mn) continue;
+    by_pressure[study.cases[k].resolved.get_double(
+                    "biaxial.confining_pressure")]
+        .push_back({*e, *mn, *g0});
+  }
+  if (by_pressure.empty()) return {};
+  static const Colour palette[] = {{0.12, 0.47, 0.71},
+                                   {0.85, 0.37, 0.01},
+                                   {0.11, 0.62, 0.47},
+                                   {0.46, 0.44, 0.70}};
+  auto fit_value = [&](const char* eq, const char* p) {
+    return fits.at(eq).at("parameters").at(p).at("value").get<double>();
+  };
+  auto converged = [&](const char* eq) {
+    return fits.contains(eq) && fits[eq].value("status", "") == "converged";
+  };
+  std::vector<NamedPlot> out;
+  for (bool by_void : {true, false}) {
+    const char* eq = by_void ? "eq_6_12" : "eq_6_11";
+    Plot plot;
+    plot.title = by_void ? "G0 against void ratio, eq 6.12 fit"
+                         : "G0 against coordination number, eq 6.11 fit";
+    plot.x_label = by_void ? "initial void ratio e" : "initial coordination Mn";
+    plot.y_label = "G0 (Pa)";
+    int colour = 0;
+    for (const auto& [sigma, points] : by_pressure) {
+      const Colour c = palette[colour++ % 4];
+      PlotSeries s;
+      s.label = "sigma0 = " + format_number(sigma) + " Pa";
+      s.line = false;
+      s.marker = Marker::kDisc;
+      s.colour = c;
+      double lo = 1e300, hi = -1e300;
+      for (const Point& q : points) {
+        const double x = by_void ? q.e : q.mn;
+        s.x.push_back(x);
+        s.y.push_back(q.g0);
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+      plot.series.push_back(std::move(s));
+      if (!converged(eq) || !(hi > lo)) continue;
+      PlotSeries curve;
+      curve.colour = c;
+      for (int i = 0; i <= 40; ++i) {
+        const double x = lo + (hi - lo) * i / 40.0;
+        double g = NAN;
+        if (by_void) {
+          const double a = fit_value(eq, "a");
+          g = fit_value(eq, "A") * (a - x) * (a - x) / (1 + x) *
+              std::pow(sigma, fit_value(eq, "n"));
+        } else if (x > fit_value(eq, "M0")) {
+          g = fit_value(eq, "alpha") *
+              std::pow(x - fit_value(eq, "M0"), fit_value(eq, "m")) *
+              std::pow(sigma, fit_value(eq, "r"));
+        }
+        curve.x.push_back(x);
+        curve.y.push_back(g);
+      }
+      plot.series.push_back(std::move(curve));
+    }
+    out.push_back({by_void ? "study_G0_eq_6_12" : "study_G0_eq_6_11", plot});
+  }
+  return out;
 }
 
 }  // namespace rampart::compare

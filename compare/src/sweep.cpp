@@ -300,20 +300,13 @@ json collect_study(const Study& study, const fs::path& out) {
   write_file_atomic(out / "study.csv", csv);
   write_file_atomic(out / "timings.csv", timings);
 
-  const json figures = write_study_report(
-      study, rows,
-      std::to_string(study.cases.size()) + " cases: " + std::to_string(n_done) +
-          " done, " + std::to_string(n_failed) + " failed, " +
-          std::to_string(n_missing) + " not run.",
-      out);
-
   json summary = {{"study", study.file.string()},
                   {"cases", study.cases.size()},
                   {"done", n_done},
                   {"failed", n_failed},
                   {"missing", n_missing},
-                  {"figures", figures},
                   {"rampart_version", kVersion}};
+  std::vector<NamedPlot> extra;
   // A biaxial study: the small-strain fits over its finished runs.
   if (!study.cases.empty() &&
       study.cases[0].resolved.get_string("scene.kind") == "biaxial" &&
@@ -337,12 +330,20 @@ json collect_study(const Study& study, const fs::path& out) {
     }
     summary["biaxial_excluded"] = excluded;
     try {
-      (void)run_biaxial_study(done, out / "biaxial");
+      const json b = run_biaxial_study(done, out / "biaxial");
       summary["biaxial_study"] = "biaxial/summary.json";
+      if (const auto fits = read_json(out / "biaxial" / "fits.json"))
+        extra = small_strain_fit_plots(study, rows, (*fits)["all"]);
     } catch (const std::exception& e) {
       summary["biaxial_study_error"] = e.what();
     }
   }
+  summary["figures"] = write_study_report(
+      study, rows,
+      std::to_string(study.cases.size()) + " cases: " + std::to_string(n_done) +
+          " done, " + std::to_string(n_failed) + " failed, " +
+          std::to_string(n_missing) + " not run.",
+      extra, out);
   write_json_atomic(out / "summary.json", summary);
   return summary;
 }

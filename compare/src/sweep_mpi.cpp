@@ -53,51 +53,16 @@ double run_seconds(const fs::path& out, const StudyCase& c) {
 
 // A case running in a forked child of this rank (rank 0 polls it).
 struct Child {
-  pid_t pid = -1;
-  int pipe = -1;
+  ChildTask task;
   std::size_t index = 0;
 };
 
 Child start_child(const StudyCase& c, const fs::path& out, std::size_t k) {
-  int fds[2];
-  if (pipe(fds) != 0) throw OutputError("sweep: pipe() failed");
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw OutputError("sweep: fork() failed");
-  if (pid == 0) {
-    close(fds[0]);
-    int code = 0;
-    try {
-      run_study_case(c, out);
-    } catch (const std::exception& e) {
-      code = static_cast<int>(exit_code_of(e));
-      const std::string m = std::string(e.what()).substr(0, 4000);
-      (void)!write(fds[1], m.data(), m.size());
-    }
-    close(fds[1]);
-    std::fflush(nullptr);
-    _exit(code);
-  }
-  close(fds[1]);
-  return {pid, fds[0], k};
+  return {start_child_task([&] { run_study_case(c, out); }), k};
 }
 
 TaskOutcome finish_child(const Child& ch, int status) {
-  TaskOutcome o;
-  char buf[4096];
-  for (ssize_t n; (n = read(ch.pipe, buf, sizeof buf)) > 0;)
-    o.message.append(buf, static_cast<std::size_t>(n));
-  close(ch.pipe);
-  if (WIFEXITED(status)) {
-    o.exit_code = WEXITSTATUS(status);
-  } else {
-    o.exit_code = 1;
-    o.killed = true;
-    if (o.message.empty())
-      o.message = "worker killed by signal " +
-                  std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  }
-  return o;
+  return finish_child_task(ch.task, status);
 }
 
 json outcome_json(const TaskOutcome& o) {
@@ -146,7 +111,7 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
     }
     if (own) {
       int status = 0;
-      if (waitpid(own->pid, &status, WNOHANG) == own->pid) {
+      if (waitpid(own->task.pid, &status, WNOHANG) == own->task.pid) {
         record(own->index, finish_child(*own, status));
         own.reset();
         idle = false;
@@ -207,7 +172,7 @@ json work(const Study& study, const fs::path& out, int rank) {
     const std::size_t k = a.at("index").get<std::size_t>();
     const Child ch = start_child(study.cases[k], out, k);
     int status = 0;
-    waitpid(ch.pid, &status, 0);
+    waitpid(ch.task.pid, &status, 0);
     result = outcome_json(finish_child(ch, status));
     result["index"] = k;
     ++ran;

@@ -15,18 +15,52 @@ namespace {
 
 struct Running {
   std::size_t task = 0;
-  int pipe = -1;
+  ChildTask child;
 };
 
-std::string drain(int fd) {
-  std::string s;
-  char buf[4096];
-  for (ssize_t n; (n = read(fd, buf, sizeof buf)) > 0;) s.append(buf, n);
-  close(fd);
-  return s;
+}  // namespace
+
+ChildTask start_child_task(const std::function<void()>& task) {
+  int fds[2];
+  if (pipe(fds) != 0) throw OutputError("worker pool: pipe() failed");
+  std::fflush(nullptr);  // no buffered output duplicated into the child
+  const pid_t pid = fork();
+  if (pid < 0) throw OutputError("worker pool: fork() failed");
+  if (pid == 0) {
+    close(fds[0]);
+    int code = 0;
+    try {
+      task();
+    } catch (const std::exception& e) {
+      code = static_cast<int>(exit_code_of(e));
+      const std::string m = std::string(e.what()).substr(0, 4000);
+      (void)!write(fds[1], m.data(), m.size());
+    }
+    close(fds[1]);
+    std::fflush(nullptr);
+    _exit(code);
+  }
+  close(fds[1]);
+  return {pid, fds[0]};
 }
 
-}  // namespace
+TaskOutcome finish_child_task(const ChildTask& child, int status) {
+  TaskOutcome o;
+  char buf[4096];
+  for (ssize_t n; (n = read(child.pipe, buf, sizeof buf)) > 0;)
+    o.message.append(buf, static_cast<std::size_t>(n));
+  close(child.pipe);
+  if (WIFEXITED(status)) {
+    o.exit_code = WEXITSTATUS(status);
+  } else {
+    o.exit_code = 1;
+    o.killed = true;
+    if (o.message.empty())
+      o.message = "worker killed by signal " +
+                  std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  }
+  return o;
+}
 
 std::vector<TaskOutcome> run_in_processes(
     const std::vector<std::function<void()>>& tasks, int jobs,
@@ -36,29 +70,10 @@ std::vector<TaskOutcome> run_in_processes(
   std::vector<TaskOutcome> out(tasks.size());
   std::map<pid_t, Running> running;
   std::size_t next = 0;
-  std::fflush(nullptr);  // no buffered output duplicated into the children
   while (next < tasks.size() || !running.empty()) {
     while (next < tasks.size() && static_cast<int>(running.size()) < jobs) {
-      int fds[2];
-      if (pipe(fds) != 0) throw OutputError("worker pool: pipe() failed");
-      const pid_t pid = fork();
-      if (pid < 0) throw OutputError("worker pool: fork() failed");
-      if (pid == 0) {
-        close(fds[0]);
-        int code = 0;
-        try {
-          tasks[next]();
-        } catch (const std::exception& e) {
-          code = static_cast<int>(exit_code_of(e));
-          const std::string m = std::string(e.what()).substr(0, 4000);
-          (void)!write(fds[1], m.data(), m.size());
-        }
-        close(fds[1]);
-        std::fflush(nullptr);
-        _exit(code);
-      }
-      close(fds[1]);
-      running[pid] = {next, fds[0]};
+      const ChildTask child = start_child_task(tasks[next]);
+      running[child.pid] = {next, child};
       ++next;
     }
     int status = 0;
@@ -66,20 +81,10 @@ std::vector<TaskOutcome> run_in_processes(
     if (done < 0) break;
     auto it = running.find(done);
     if (it == running.end()) continue;
-    TaskOutcome& o = out[it->second.task];
-    o.message = drain(it->second.pipe);
-    if (WIFEXITED(status))
-      o.exit_code = WEXITSTATUS(status);
-    else {
-      o.exit_code = 1;
-      o.killed = true;
-      if (o.message.empty())
-        o.message = "worker killed by signal " +
-                    std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    }
     const std::size_t task = it->second.task;
+    out[task] = finish_child_task(it->second.child, status);
     running.erase(it);
-    if (on_done) on_done(task, o);
+    if (on_done) on_done(task, out[task]);
   }
   return out;
 }

@@ -62,6 +62,10 @@ class OutputError : public Error {
 // Exit code for any exception: an Error's own code, otherwise kFailure.
 ExitCode exit_code_of(const std::exception& e);
 
+// 16 hex digits of the 64-bit FNV-1a hash of `text` (content hashes of
+// cases: stable across runs and machines).
+std::string fnv1a_hex(std::string_view text);
+
 // Shortest text that parses back to exactly `value` ("0.1", "1", "1e-07",
 // "nan", "inf", "-inf").
 std::string format_number(double value);

@@ -16,6 +16,19 @@ struct TaskOutcome {
   bool killed = false;  // the worker died by a signal (exit_code 1)
 };
 
+// One task running in a forked child; its error text comes back through
+// `pipe`. For callers that schedule children themselves (the MPI sweep).
+struct ChildTask {
+  int pid = -1;
+  int pipe = -1;
+};
+// Flushes stdio, forks, runs `task` in the child and exits it with the
+// task's exit code. Throws OutputError when fork or pipe fails.
+ChildTask start_child_task(const std::function<void()>& task);
+// The outcome of a child that waitpid() reported with `status` (reads and
+// closes its pipe).
+TaskOutcome finish_child_task(const ChildTask& child, int status);
+
 // Called in the parent as each task ends, in the order they end.
 using TaskDone = std::function<void(std::size_t task, const TaskOutcome&)>;
 
