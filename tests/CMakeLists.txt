@@ -66,3 +66,13 @@ rampart_test(test_dem dem
   dem/test_wall_scene.cpp
   dem/test_biaxial.cpp
 )
+
+# Every model at the edges of its inputs (quick versions; the long ones
+# are bench/extremes_long.sh).
+set(RAMPART_TEST_LIBS "")
+rampart_test(test_extremes extremes extremes/test_extremes.cpp)
+target_compile_definitions(test_extremes PRIVATE
+  RAMPART_BINARY="$<TARGET_FILE:rampart>"
+  RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(test_extremes PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(test_extremes rampart)
