@@ -152,6 +152,13 @@ nlohmann::json run_dem_wall_job(const Case& c,
                      dem::termination_name(r.status.kind) + ": " +
                      r.status.message);
 
+  if (!r.summary.quasi_static)
+    std::fprintf(stderr,
+                 "rampart: warning: the wall's inertial number %.2g is above "
+                 "the quasi-static limit 1e-3 (methods 3.4): K includes "
+                 "inertia; a slower wall.velocity or a taller backfill "
+                 "lowers it\n",
+                 r.summary.inertial_number);
   CsvWriter series(kSeriesColumns);
   for (const dem::WallRow& row : r.rows) series.add_row(series_row(row));
   const dem::WallSummary& s = r.summary;
@@ -173,6 +180,8 @@ nlohmann::json run_dem_wall_job(const Case& c,
       {"motion_steps", s.motion_steps},
       {"seconds", s.seconds},
       {"ms_per_step", s.ms_per_step},
+      {"inertial_number", s.inertial_number},
+      {"quasi_static", s.quasi_static},
       {"state_hash", std::to_string(r.final_hash)},
       {"termination", dem::termination_name(r.status.kind)},
       {"backfill", backfill_summary},

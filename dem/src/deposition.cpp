@@ -183,7 +183,12 @@ DepositionSummary deposit(const packing::ParticleList& particles,
   const long armed_after = static_cast<long>(
       std::ceil(std::sqrt(2.0 * s.drop_top / world->gravity()) / dt));
   int quiet = 0;
+  constexpr double kSleepSpeed = 0.01, kSleepTime = 0.5;  // b2_* constants
+  const bool no_sleep_in_fall =
+      world->gravity() * kSleepTime < 2.0 * kSleepSpeed;
+  if (no_sleep_in_fall) world->set_sleeping_allowed(false);
   for (long k = 1; k <= o.max_steps; ++k) {
+    if (no_sleep_in_fall && k == armed_after) world->set_sleeping_allowed(true);
     RunStatus st = world->step();
     if (st.failed()) {
       st.steps = k;

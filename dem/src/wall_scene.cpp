@@ -483,6 +483,9 @@ void WallScene::summarise() {
   s.motion_steps = motion_steps_;
   s.seconds = seconds_;
   s.ms_per_step = s.steps > 0 ? 1000.0 * seconds_ / s.steps : 0.0;
+  s.inertial_number =
+      result_.rows.empty() ? 0.0 : result_.rows.front().inertial_number;
+  s.quasi_static = s.inertial_number < 1e-3;
 }
 
 WallResult run_wall_scene(const WallSceneOptions& options,

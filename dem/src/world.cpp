@@ -253,6 +253,10 @@ void World::wake_all() {
     if (s.body && s.kind != BodyKind::kStatic) s.body->SetAwake(true);
 }
 
+void World::set_sleeping_allowed(bool allowed) {
+  impl_->world.SetAllowSleeping(allowed && impl_->options.allow_sleeping);
+}
+
 void World::apply_force(BodyId body, Vec2 force, Vec2 point) {
   impl_->slot(body).body->ApplyForce(to_b2(force), to_b2(point), true);
 }

@@ -142,3 +142,108 @@ TEST(Extremes, DloAtTheFrictionAndScaleExtremes) {
                     "--height 20 --mode passive",
                     {2}, "nodes");
 }
+
+namespace {
+
+// A 4-particle-high passive wall of dodecagons in condition B, 3 % travel.
+const std::string kWall =
+    "dem wall --case " + std::string(RAMPART_SOURCE_DIR) +
+    "/cases/wall.toml --set wall.height_particles=4 --set wall.travel=0.03 "
+    "--json ";
+
+// A passive wall's K: finite, above 1 at critical state (passive
+// resistance exceeds the at-rest state for any soil friction) and below
+// 50 (Rankine's K_p reaches 50 only at phi = 67 deg), K_peak >= K_crit.
+void expect_passive_bounds(const json& s, const std::string& what) {
+  ASSERT_TRUE(s.is_object()) << what;
+  const double kp = s["K_peak"], kc = s["K_critical"];
+  EXPECT_TRUE(std::isfinite(kp) && std::isfinite(kc)) << what;
+  EXPECT_GT(kc, 1.0) << what;
+  EXPECT_LT(kc, 50.0) << what;
+  EXPECT_GE(kp, kc) << what;
+}
+
+}  // namespace
+
+// K must not depend on the particle density: under gravity every force
+// in Box2D's solver is proportional to the masses and every velocity is
+// not, so scaling the density by a power of two (exact in binary
+// floating point) must give the very same run, to the bit: the same K
+// and the same final state hash, from 1.3 to 85 120 kg/m3.
+TEST(Extremes, DemDensityScalesOutExactly) {
+  const json base = run_extreme("dem_rho", kWall);
+  expect_passive_bounds(base, "density 2660");
+  for (const char* rho : {"1.298828125", "85120"}) {
+    const json s = run_extreme(std::string("dem_rho_") + rho,
+                               kWall + "--set particles.density=" + rho);
+    ASSERT_TRUE(s.is_object()) << rho;
+    EXPECT_EQ(s["K_peak"].get<double>(), base["K_peak"].get<double>()) << rho;
+    EXPECT_EQ(s["K_critical"].get<double>(), base["K_critical"].get<double>());
+    EXPECT_EQ(s["state_hash"], base["state_hash"]) << rho;
+  }
+}
+
+// Gravity 0.01 m/s2 (particles would fall asleep in the air without the
+// deposition's no-sleep window): the backfill lands (H0 within 1.5 times
+// its nominal height) and K is bounded; the run is flagged not
+// quasi-static (the wall outruns so weak a gravity). Gravity 100 m/s2: the
+// free fall exceeds a metre per step and the blow-up guard stops it with
+// exit 3 naming the guard.
+TEST(Extremes, DemGravityExtremes) {
+  const json low = run_extreme("dem_g001", kWall + "--set dem.gravity=0.01");
+  expect_passive_bounds(low, "gravity 0.01");
+  EXPECT_LT(low["H0"].get<double>(),
+            1.5 * 4 * low["particle_size"].get<double>());
+  EXPECT_FALSE(low["quasi_static"].get<bool>());
+  EXPECT_GT(low["inertial_number"].get<double>(), 1e-3);
+  (void)run_extreme("dem_g100", kWall + "--set dem.gravity=100", {3},
+                    "max_travel_per_step");
+}
+
+// Time steps from 1/15 to 1/960 s; wall speeds up to the largest allowed
+// (0.1 m/s, flagged not quasi-static) and beyond it (refused).
+TEST(Extremes, DemTimeStepAndWallSpeed) {
+  expect_passive_bounds(
+      run_extreme("dem_dt15", kWall + "--set dem.dt=0.0666667"), "dt 1/15");
+  expect_passive_bounds(
+      run_extreme("dem_dt960", kWall + "--set dem.dt=0.00104167 "
+                                       "--set wall.travel=0.004"),
+      "dt 1/960");
+  const json fast = run_extreme("dem_v01", kWall + "--set wall.velocity=0.1");
+  ASSERT_TRUE(fast.is_object());
+  EXPECT_FALSE(fast["quasi_static"].get<bool>());
+  EXPECT_TRUE(std::isfinite(fast["K_critical"].get<double>()));
+  (void)run_extreme("dem_v02", kWall + "--set wall.velocity=0.2", {2},
+                    "wall.velocity");
+  (void)run_extreme("dem_dt0", kWall + "--set dem.dt=0", {2}, "dem.dt");
+}
+
+// Skins from 1e-5 to 0.05 m; 64-vertex particles (eight fixtures each);
+// sizes 0.2 to 2 m in one backfill (ratio 10); particles too small for
+// Box2D refused with the reason.
+TEST(Extremes, DemParticleExtremes) {
+  for (const char* skin : {"1e-05", "0.05"})
+    expect_passive_bounds(run_extreme(std::string("dem_skin") + skin,
+                                      kWall + "--set packing.skin=" + skin),
+                          std::string("skin ") + skin);
+  expect_passive_bounds(
+      run_extreme("dem_ngon64",
+                  kWall +
+                      "--set particles.shape=ngon --set "
+                      "particles.vertices=64 --set wall.height_particles=3"),
+      "64-gons");
+  expect_passive_bounds(
+      run_extreme("dem_ratio10", kWall + "--set particles.size=0.2 --set "
+                                         "particles.size_max=2.0"),
+      "size ratio 10");
+  (void)run_extreme("dem_size0005",
+                    kWall +
+                        "--set particles.size=0.005 --set "
+                        "particles.size_max=0.005",
+                    {2}, "particles.size");
+  (void)run_extreme("dem_size001",
+                    kWall +
+                        "--set particles.size=0.01 --set "
+                        "particles.size_max=0.01",
+                    {2}, "Box2D merges vertices");
+}

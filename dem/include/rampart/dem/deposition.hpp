@@ -31,7 +31,11 @@ struct Container {
 // speed sqrt(2 KE / M) below settle_speed for quiet_steps consecutive
 // steps. The criterion is armed only after the free-fall time of the
 // highest particle to the base, so that the slow start under low gravity
-// (0.1 m/s2 in the source) is not taken for rest.
+// (0.1 m/s2 in the source) is not taken for rest. Under a gravity so low
+// that a particle falling from rest stays below Box2D's sleep speed
+// (0.01 m/s) for its sleep time (0.5 s), i.e. g < 0.04 m/s2 with a factor
+// of two, it would fall asleep in the air and never land: sleeping is
+// then off until the free-fall time.
 struct DepositionOptions {
   Container container;
   double density = 2660.0;      // kg/m2 (per m thickness), > 0

@@ -92,6 +92,10 @@ struct WallSummary {
   long motion_steps = 0;     // steps with the wall moving
   double seconds = 0.0;      // wall clock of the run
   double ms_per_step = 0.0;  // seconds * 1000 / steps
+  // The wall's inertial number (see WallRow) and whether it is below the
+  // quasi-static limit of methods §3.4, 1e-3.
+  double inertial_number = 0.0;
+  bool quasi_static = true;
 };
 
 // The K- and delta-parts of the summary from the rows (timing, counts and

@@ -64,6 +64,9 @@ class World {
   double gravity() const;
   // Sleeping islands ignore gravity and friction changes until woken.
   void wake_all();
+  // Box2D sleep on or off for the whole world (off wakes every body);
+  // on only takes effect when WorldOptions::allow_sleeping is on.
+  void set_sleeping_allowed(bool allowed);
   void set_recording(bool on);
   bool recording() const;
 
