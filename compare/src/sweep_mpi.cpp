@@ -84,6 +84,9 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
   auto record = [&](std::size_t k, const TaskOutcome& o) {
     // A run whose process died is handed out once more.
     if (o.killed && handed[k] < 2) {
+      std::fprintf(stderr,
+                   "rampart: sweep: run %s died (%s); handing it out again\n",
+                   study.cases[k].hash.c_str(), o.message.c_str());
       queue.push_front(k);
       return;
     }

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include "cli_helpers.hpp"
@@ -203,6 +204,57 @@ TEST(Sweep, MpiRanksAndSlurmShardsGiveTheLocalTable) {
   EXPECT_NE(script.find("--shard \"${SLURM_ARRAY_TASK_ID}/8\""),
             std::string::npos);
   EXPECT_NE(script.find("#SBATCH --cpus-per-task=1"), std::string::npos);
+}
+
+// Under MPI, a run whose process is killed (SIGKILL, as by the kernel's
+// out-of-memory killer) is handed out again: the study completes with
+// every case done and the local table.
+TEST(Sweep, MpiHandsOutAKilledRunAgain) {
+  const fs::path d = study_dir("mpi_kill", kEight);
+  const std::string study = (d / "study.toml").string();
+  ASSERT_EQ(rampart("sweep " + study + " --out " + (d / "local").string()).code,
+            0);
+  const fs::path out = d / "mpi";
+  const std::string cmd = kMpiEnv + "exec mpirun -n 2 " +
+                          std::string(RAMPART_BINARY) + " sweep " + study +
+                          " --mpi --out " + out.string() + " > " +
+                          (d / "mpi.log").string() + " 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The runs are grandchildren of mpirun (mpirun -> ranks -> runs): kill
+  // the first one seen.
+  auto children = [](long parent) {
+    const CliRun r = run_shell("pgrep -P " + std::to_string(parent));
+    std::vector<long> out;
+    std::stringstream in(r.out);
+    for (long p; in >> p;) out.push_back(p);
+    return out;
+  };
+  bool killed = false;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (!killed && std::chrono::steady_clock::now() < deadline) {
+    for (long rank : children(pid))
+      for (long run : children(rank))
+        if (!killed && kill(static_cast<pid_t>(run), SIGKILL) == 0)
+          killed = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(killed);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << read_text(d / "mpi.log");
+  EXPECT_EQ(read_json(out / "summary.json")["done"], 8)
+      << read_text(d / "mpi.log");
+  EXPECT_NE(read_text(d / "mpi.log").find("handing it out again"),
+            std::string::npos)
+      << read_text(d / "mpi.log");
+  EXPECT_EQ(read_text(out / "study.csv"), read_text(d / "local" / "study.csv"));
 }
 
 // A real single-node Slurm (Debian's slurmctld, slurmd and munge, started
