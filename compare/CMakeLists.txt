@@ -4,6 +4,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(rampart_compare STATIC
   src/case_file.cpp
   src/case_schema.cpp
+  src/presets.cpp
   src/output.cpp
   src/pack_job.cpp
   src/dlo_job.cpp

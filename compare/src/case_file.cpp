@@ -10,11 +10,13 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
 
+#include "rampart/compare/presets.hpp"
 #include "rampart/version.hpp"
 
 namespace rampart::compare {
@@ -182,6 +184,7 @@ void set_checked(Case& c, const FieldSpec& field, FieldValue value,
 struct Walker {
   std::string_view source;
   Case& c;
+  std::set<std::string>* given;  // the keys the file sets
 
   void table(const toml::table& t, const std::string& prefix) {
     for (auto&& [k, node] : t) {
@@ -191,6 +194,7 @@ struct Walker {
       if (const FieldSpec* field = find_field(key)) {
         const std::string at = where(source, node.source());
         set_checked(c, *field, convert(*field, node, at), at);
+        given->insert(key);
       } else if (is_schema_table(key) || key == "rampart") {
         const auto* sub = node.as_table();
         if (sub == nullptr) {
@@ -392,8 +396,12 @@ Case load_case_string(std::string_view text,
                      "TOML syntax error: " + std::string(e.description()));
   }
   Case c;
-  Walker{source_name, c}.table(doc, "");
+  std::set<std::string> given;
+  Walker{source_name, c, &given}.table(doc, "");
   apply_overrides(c, overrides);
+  for (const std::string& o : overrides)
+    given.insert(std::string(trim(std::string_view(o).substr(0, o.find('=')))));
+  apply_presets(c, given);
   c.validate();
   return c;
 }

@@ -81,7 +81,7 @@ std::vector<FieldSpec> build_schema() {
     integer("packing.imc.tries_per_seed", 10, at_least(1), "-; move attempts per seed before the next one"),
     real("packing.imc.tolerance", 0.0, at_least(0), "-; stop once the discrepancy drops to it"),
 
-    text("dem.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset for the three fields below"),
+    text("dem.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets dt and the iterations the case leaves out (fast 1/30 s, 4, 2; balanced 1/60 s, 8, 3; accurate 1/120 s, 16, 6)"),
     real("dem.dt", 0.0166667, above(0), "s; time step"),
     integer("dem.velocity_iterations", 8, at_least(1), "-; Box2D velocity iterations per step"),
     integer("dem.position_iterations", 3, at_least(0), "-; Box2D position iterations per step"),
@@ -108,6 +108,7 @@ std::vector<FieldSpec> build_schema() {
     integer("biaxial.servo_window", 30, in(1, 100000), "steps; the servo acts on the platen stress averaged over them"),
     real("biaxial.confinement_tolerance", 0.01, range(open(0), closed(0.5)), "-; relative; confinement ends once the stress holds within it"),
 
+    text("dlo.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets nodes and adaptive where the case leaves them out (fast 500, balanced 2000, accurate 8000 nodes; adaptive)"),
     integer("dlo.nodes", 2000, at_least(4), "-; target number of nodes"),
     text("dlo.solver", "ipm", one_of({"ipm", "glpk", "ipopt"}), "LP solver"),
     boolean("dlo.adaptive", true, "add candidate lines and re-solve"),

@@ -474,5 +474,32 @@ TEST_F(CaseFileOnDisk, ResolvedCaseReloadsEqual) {
   EXPECT_EQ(load_case_file(path), c);
 }
 
+// A preset fills the fields the case leaves out, whatever it gives
+// explicitly (in the file or by --set) wins, and a resolved case (every
+// field given) reloads to the same values.
+TEST(CaseFile, PresetsFillOnlyWhatTheCaseLeavesOut) {
+  const Case fast = load_case_string("[dem]\npreset = \"fast\"\n");
+  EXPECT_DOUBLE_EQ(fast.get_double("dem.dt"), 1.0 / 30.0);
+  EXPECT_EQ(fast.get_int("dem.velocity_iterations"), 4);
+  EXPECT_EQ(fast.get_int("dem.position_iterations"), 2);
+  const Case mixed = load_case_string("[dem]\npreset = \"fast\"\ndt = 0.01\n");
+  EXPECT_DOUBLE_EQ(mixed.get_double("dem.dt"), 0.01);
+  EXPECT_EQ(mixed.get_int("dem.velocity_iterations"), 4);
+  const Case by_set = load_case_string(
+      "",
+      {"dem.preset=accurate", "dlo.preset=fast", "dem.position_iterations=9"});
+  EXPECT_DOUBLE_EQ(by_set.get_double("dem.dt"), 1.0 / 120.0);
+  EXPECT_EQ(by_set.get_int("dem.velocity_iterations"), 16);
+  EXPECT_EQ(by_set.get_int("dem.position_iterations"), 9);
+  EXPECT_EQ(by_set.get_int("dlo.nodes"), 500);
+  EXPECT_TRUE(by_set.get_bool("dlo.adaptive"));
+  // The defaults are the balanced preset.
+  EXPECT_EQ(load_case_string(""),
+            load_case_string("[dem]\npreset = \"balanced\"\n"
+                             "[dlo]\npreset = \"balanced\"\n"));
+  EXPECT_EQ(load_case_string(fast.to_toml()), fast);
+  EXPECT_EQ(load_case_string(by_set.to_toml()), by_set);
+}
+
 }  // namespace
 }  // namespace rampart::compare

@@ -1,0 +1,43 @@
+#include "rampart/compare/presets.hpp"
+
+#include "rampart/compare/case_file.hpp"
+
+namespace rampart::compare {
+
+std::vector<PresetValue> preset_values(std::string_view group,
+                                       std::string_view name) {
+  using V = std::vector<PresetValue>;
+  if (group == "dem") {
+    // Time step and solver iterations: half and double the defaults.
+    if (name == "fast")
+      return V{{"dem.dt", 1.0 / 30.0},
+               {"dem.velocity_iterations", std::int64_t{4}},
+               {"dem.position_iterations", std::int64_t{2}}};
+    if (name == "balanced")
+      return V{{"dem.dt", 0.0166667},
+               {"dem.velocity_iterations", std::int64_t{8}},
+               {"dem.position_iterations", std::int64_t{3}}};
+    if (name == "accurate")
+      return V{{"dem.dt", 1.0 / 120.0},
+               {"dem.velocity_iterations", std::int64_t{16}},
+               {"dem.position_iterations", std::int64_t{6}}};
+  }
+  if (group == "dlo") {
+    if (name == "fast")
+      return V{{"dlo.nodes", std::int64_t{500}}, {"dlo.adaptive", true}};
+    if (name == "balanced")
+      return V{{"dlo.nodes", std::int64_t{2000}}, {"dlo.adaptive", true}};
+    if (name == "accurate")
+      return V{{"dlo.nodes", std::int64_t{8000}}, {"dlo.adaptive", true}};
+  }
+  return {};
+}
+
+void apply_presets(Case& c, const std::set<std::string>& given) {
+  for (const char* group : {"dem", "dlo"})
+    for (const PresetValue& p :
+         preset_values(group, c.get_string(std::string(group) + ".preset")))
+      if (!given.count(std::string(p.key))) c.set(p.key, p.value);
+}
+
+}  // namespace rampart::compare
