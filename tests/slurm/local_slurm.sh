@@ -61,7 +61,7 @@ PartitionName=local Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$conf"
 slurmctld -c
-slurmd -c
+slurmd -c -N localhost
 for i in $(seq 100); do
   if sinfo -h -o %t 2>/dev/null | grep -q idle; then
     echo "$conf"
