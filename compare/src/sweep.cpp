@@ -190,13 +190,15 @@ json run_sweep(const Study& study, const fs::path& out,
   const std::vector<std::size_t> todo =
       pending_cases(study, out, options.retry_failed, subset);
   const std::size_t total = subset ? subset->size() : study.cases.size();
+  // "done" counts every case that has ended, failures included; the
+  // failures kept from an earlier sweep are among them.
   std::size_t done = total - todo.size(), failed = 0, ran = 0;
-  for (std::size_t k = 0; k < study.cases.size(); ++k)
-    if ((!subset || std::count(subset->begin(), subset->end(), k)) &&
-        run_state(out, study.cases[k]) == RunState::kFailed &&
-        !options.retry_failed)
-      ++failed;
-  if (failed > done) failed = done;
+  if (!options.retry_failed) {
+    std::vector<std::size_t> all(study.cases.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    for (std::size_t k : subset ? *subset : all)
+      failed += run_state(out, study.cases[k]) == RunState::kFailed;
+  }
   double cost_todo = 0, cost_done = 0;
   for (std::size_t k : todo) cost_todo += study.cases[k].expected_cost;
   const auto start = std::chrono::steady_clock::now();
