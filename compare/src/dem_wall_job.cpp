@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/voronoi_backfill.hpp"
 #include "rampart/version.hpp"
 #include "scene_groups.hpp"
@@ -105,6 +106,24 @@ nlohmann::json number_or_null(double v) {
 
 }  // namespace
 
+double wall_width_ratio(const Case& c) {
+  if (c.get_string("wall.width_from") == "ratio")
+    return c.get_double("wall.width_ratio");
+  // The critical Coulomb plane from the toe for the expected phi and the
+  // most friction a wall contact can carry (Box2D mixes sqrt(mu_w mu)),
+  // capped at phi; its reach H cot(t), plus the margin.
+  const double phi = c.get_double("wall.mechanism_phi");
+  const double contact = std::sqrt(c.get_double("wall.friction") *
+                                   c.get_double("particles.friction"));
+  const double delta = std::min(phi, std::atan(contact) * 180.0 / M_PI);
+  const bool passive = c.get_string("wall.mode") == "passive";
+  const double t =
+      coulomb_critical_plane_deg(phi, delta, passive) * M_PI / 180.0;
+  return 1.0 / std::tan(t) +
+         c.get_double("wall.width_margin") /
+             static_cast<double>(c.get_int("wall.height_particles"));
+}
+
 dem::WallSceneOptions dem_wall_options(const Case& c) {
   dem::WallSceneOptions o;
   o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed"));
@@ -114,7 +133,7 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
     throw InputError("wall.mode / wall.condition: unknown value", "wall.mode");
   o.wall.height_particles =
       static_cast<double>(c.get_int("wall.height_particles"));
-  o.wall.width_ratio = c.get_double("wall.width_ratio");
+  o.wall.width_ratio = wall_width_ratio(c);
   o.wall.friction = c.get_double("wall.friction");
   o.wall.velocity = c.get_double("wall.velocity");
   o.wall.travel = c.get_double("wall.travel");
@@ -172,6 +191,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
       {"K_at_0.5pct", number_or_null(s.K_at_half_percent)},
       {"delta_mobilised_critical", s.delta_critical_deg},
       {"particle_size", scene.particle_size()},
+      {"width_ratio", o.wall.width_ratio},
       {"H0", s.H0},
       {"W", s.W},
       {"d_over_H_final", s.d_over_h_final},

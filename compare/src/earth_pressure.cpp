@@ -50,4 +50,44 @@ EarthPressure powrie(double phi_deg, double delta_deg) {
               std::exp(-(Delta - delta) * t)};
 }
 
+double coulomb_critical_plane_deg(double phi_deg, double delta_deg,
+                                  bool passive) {
+  const double phi = phi_deg * M_PI / 180.0,
+               td = std::tan(delta_deg * M_PI / 180.0);
+  auto K = [&](double t) {
+    return passive ? std::tan(t + phi) / std::tan(t) /
+                         (1.0 - td * std::tan(t + phi))
+                   : std::tan(t - phi) / std::tan(t) /
+                         (1.0 + td * std::tan(t - phi));
+  };
+  // The admissible planes: passive, tan(t + phi) tan(delta) < 1 (the wedge
+  // can still be held); active, t > phi. K is unimodal on them.
+  double lo = passive ? 1e-9 : phi + 1e-9;
+  double hi = passive ? std::min(M_PI / 2 - phi,
+                                 std::atan(1.0 / std::max(td, 1e-300)) - phi) -
+                            1e-9
+                      : M_PI / 2 - 1e-9;
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+  double fa = K(a), fb = K(b);
+  for (int k = 0; k < 200 && hi - lo > 1e-13; ++k) {
+    // Passive: the minimum of K; active: the maximum.
+    const bool left = passive ? fa < fb : fa > fb;
+    if (left) {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - g * (hi - lo);
+      fa = K(a);
+    } else {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + g * (hi - lo);
+      fb = K(b);
+    }
+  }
+  return 0.5 * (lo + hi) * 180.0 / M_PI;
+}
+
 }  // namespace rampart::compare

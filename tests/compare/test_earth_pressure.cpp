@@ -6,7 +6,9 @@
 
 #include <cmath>
 
+#include "rampart/compare/case_file.hpp"
 #include "rampart/compare/characteristics.hpp"
+#include "rampart/compare/dem_wall_job.hpp"
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/dlo/dlo.hpp"
 #include "rampart/dlo/scenes.hpp"
@@ -110,6 +112,57 @@ TEST(Characteristics, InvalidInputIsRefused) {
   const CharacteristicsResult r = sokolovskii(30, 10, true, {1, 10});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find("surface_points"), std::string::npos);
+}
+
+// Coulomb's critical plane: the wedge at that angle gives coulomb()'s K
+// (its normal component; 1e-9), delta = 0 gives Rankine's 45 -/+ phi/2
+// (1e-6 deg), and wall friction flattens the passive plane (a longer
+// wedge).
+TEST(EarthPressure, CoulombCriticalPlaneGivesCoulombsK) {
+  for (double phi : {20.0, 30.0, 40.0})
+    for (double f : {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}) {
+      const double delta = f * phi, p = phi * M_PI / 180.0,
+                   td = std::tan(delta * M_PI / 180.0);
+      const double tp =
+          coulomb_critical_plane_deg(phi, delta, true) * M_PI / 180.0;
+      const double kp =
+          std::tan(tp + p) / std::tan(tp) / (1 - td * std::tan(tp + p));
+      EXPECT_NEAR(kp / coulomb(phi, delta).Kp, 1.0, 1e-9)
+          << phi << " " << delta;
+      const double ta =
+          coulomb_critical_plane_deg(phi, delta, false) * M_PI / 180.0;
+      const double ka =
+          std::tan(ta - p) / std::tan(ta) / (1 + td * std::tan(ta - p));
+      EXPECT_NEAR(ka / coulomb(phi, delta).Ka, 1.0, 1e-9)
+          << phi << " " << delta;
+      if (f == 0.0) {
+        EXPECT_NEAR(coulomb_critical_plane_deg(phi, 0, true), 45 - phi / 2,
+                    1e-6);
+        EXPECT_NEAR(coulomb_critical_plane_deg(phi, 0, false), 45 + phi / 2,
+                    1e-6);
+      } else {
+        EXPECT_LT(coulomb_critical_plane_deg(phi, delta, true), 45 - phi / 2);
+      }
+    }
+}
+
+// W from the expected mechanism: Rankine's passive wedge for a smooth wall
+// (cot(45 - phi/2) plus the margin over the height), a longer one with
+// wall friction, the fixed ratio otherwise.
+TEST(EarthPressure, WallWidthFromTheMechanism) {
+  Case c;
+  c.set("wall.height_particles", std::int64_t{8});
+  EXPECT_EQ(wall_width_ratio(c), c.get_double("wall.width_ratio"));
+  c.set("wall.width_from", std::string("mechanism"));
+  const double smooth = wall_width_ratio(c);
+  EXPECT_NEAR(smooth,
+              1.0 / std::tan((45.0 - 35.0 / 2) * M_PI / 180.0) + 5.0 / 8, 1e-9);
+  c.set("wall.friction", 0.3);
+  EXPECT_GT(wall_width_ratio(c), smooth);
+  c.set("wall.friction", 0.0);
+  c.set("wall.mode", std::string("active"));
+  EXPECT_NEAR(wall_width_ratio(c),
+              1.0 / std::tan((45.0 + 35.0 / 2) * M_PI / 180.0) + 5.0 / 8, 1e-9);
 }
 
 }  // namespace

@@ -34,4 +34,13 @@ EarthPressure coulomb(double phi_deg, double delta_deg);
 //   delta) tan phi}
 EarthPressure powrie(double phi_deg, double delta_deg);
 
+// The angle from horizontal (deg) of Coulomb's critical plane through the
+// wall toe: passive, the plane minimising the wedge's resistance
+// K(t) = cot t tan(t + phi) / (1 - tan delta tan(t + phi)); active, the one
+// maximising the thrust K(t) = cot t tan(t - phi) / (1 + tan delta
+// tan(t - phi)). delta = 0 gives Rankine's 45 -/+ phi/2; the optimum K
+// equals coulomb(). The wedge reaches the surface H cot(t) from the wall.
+double coulomb_critical_plane_deg(double phi_deg, double delta_deg,
+                                  bool passive);
+
 }  // namespace rampart::compare
