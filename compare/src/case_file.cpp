@@ -399,9 +399,11 @@ Case load_case_string(std::string_view text,
   std::set<std::string> given;
   Walker{source_name, c, &given}.table(doc, "");
   apply_overrides(c, overrides);
+  std::set<std::string> overridden;
   for (const std::string& o : overrides)
-    given.insert(std::string(trim(std::string_view(o).substr(0, o.find('=')))));
-  apply_presets(c, given);
+    overridden.insert(
+        std::string(trim(std::string_view(o).substr(0, o.find('=')))));
+  apply_presets(c, given, overridden);
   c.validate();
   return c;
 }

@@ -33,11 +33,18 @@ std::vector<PresetValue> preset_values(std::string_view group,
   return {};
 }
 
-void apply_presets(Case& c, const std::set<std::string>& given) {
-  for (const char* group : {"dem", "dlo"})
+void apply_presets(Case& c, const std::set<std::string>& from_file,
+                   const std::set<std::string>& from_overrides) {
+  for (const std::string group : {"dem", "dlo"}) {
+    const bool set_now = from_overrides.count(group + ".preset") > 0;
     for (const PresetValue& p :
-         preset_values(group, c.get_string(std::string(group) + ".preset")))
-      if (!given.count(std::string(p.key))) c.set(p.key, p.value);
+         preset_values(group, c.get_string(group + ".preset"))) {
+      const std::string key(p.key);
+      if (from_overrides.count(key) || (!set_now && from_file.count(key)))
+        continue;
+      c.set(p.key, p.value);
+    }
+  }
 }
 
 }  // namespace rampart::compare

@@ -499,6 +499,19 @@ TEST(CaseFile, PresetsFillOnlyWhatTheCaseLeavesOut) {
                              "[dlo]\npreset = \"balanced\"\n"));
   EXPECT_EQ(load_case_string(fast.to_toml()), fast);
   EXPECT_EQ(load_case_string(by_set.to_toml()), by_set);
+  // A preset given by --set replaces the file's values of its fields (so
+  // it acts on a shipped or resolved case); a field --set gives still wins.
+  const std::string file = "[dem]\ndt = 0.0166667\nvelocity_iterations = 8\n";
+  const Case over = load_case_string(file, {"dem.preset=fast"});
+  EXPECT_DOUBLE_EQ(over.get_double("dem.dt"), 1.0 / 30.0);
+  EXPECT_EQ(over.get_int("dem.velocity_iterations"), 4);
+  const Case both =
+      load_case_string(file, {"dem.preset=accurate", "dem.dt=0.005"});
+  EXPECT_DOUBLE_EQ(both.get_double("dem.dt"), 0.005);
+  EXPECT_EQ(both.get_int("dem.velocity_iterations"), 16);
+  EXPECT_EQ(load_case_string(fast.to_toml(), {"dem.preset=accurate"})
+                .get_int("dem.position_iterations"),
+            6);
 }
 
 }  // namespace

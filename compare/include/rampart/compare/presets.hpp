@@ -24,8 +24,12 @@ struct PresetValue {
 std::vector<PresetValue> preset_values(std::string_view group,
                                        std::string_view name);
 
-// Sets, for dem.preset and dlo.preset, every preset field not in `given`
-// (the keys the case file and the overrides gave).
-void apply_presets(Case& c, const std::set<std::string>& given);
+// Sets, for dem.preset and dlo.preset, the preset's fields: a preset from
+// the overrides (--set) replaces the file's values of its fields, one
+// from the file only fills what the file leaves out, and either way a
+// field the overrides give wins. `from_file` and `from_overrides` are the
+// keys each gave.
+void apply_presets(Case& c, const std::set<std::string>& from_file,
+                   const std::set<std::string>& from_overrides);
 
 }  // namespace rampart::compare
