@@ -72,15 +72,6 @@ std::map<std::string, std::vector<double>> read_columns(
   return out;
 }
 
-json interval_json(const MeanInterval& m) {
-  auto v = [](double x) { return std::isfinite(x) ? json(x) : json(); };
-  return {{"mean", v(m.mean)},
-          {"ci95_low", v(m.low())},
-          {"ci95_high", v(m.high())},
-          {"sd", v(m.sd)},
-          {"n", m.n}};
-}
-
 void throw_outcome(const std::string& what, const TaskOutcome& o) {
   throw Error(static_cast<ExitCode>(o.exit_code == 0 ? 1 : o.exit_code),
               what + ": " + o.message);

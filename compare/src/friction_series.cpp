@@ -20,14 +20,6 @@ Colour condition_colour(const std::string& c) {
 
 double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
-json interval_json(const MeanInterval& m) {
-  auto v = [](double x) { return std::isfinite(x) ? json(x) : json(); };
-  return {{"mean", v(m.mean)},
-          {"ci95_low", v(m.low())},
-          {"ci95_high", v(m.high())},
-          {"n", m.n}};
-}
-
 // Markers of one DEM measure (x and y intervals) in one condition.
 PlotSeries dem_series(const std::vector<FrictionSeriesPoint>& points,
                       const std::string& condition, const std::string& label,

@@ -3,33 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "html_text.hpp"
+
 namespace rampart::compare {
 namespace {
 
 using nlohmann::json;
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
 
 std::string num(const json& v, const char* format = "%.3f") {
   if (!v.is_number()) return "–";
@@ -93,19 +72,19 @@ std::string report_html(const json& s, const ReportFigures& figures,
        "pre{background:#f7f7f7;padding:0.5rem;font-size:0.8rem;overflow:auto}\n"
        "@media print{body{max-width:none}details{display:none}}\n"
        "</style></head><body>\n";
-  h += "<h1>Earth pressure on a " + escape(s.value("mode", "")) +
-       " wall (condition " + escape(s.value("condition", "")) +
+  h += "<h1>Earth pressure on a " + html_escape(s.value("mode", "")) +
+       " wall (condition " + html_escape(s.value("condition", "")) +
        "): DEM, limit analysis and theory</h1>\n";
 
   h += "<h2>Inputs</h2>\n<p>The resolved case (every field, defaults "
        "included) repeats this run exactly.</p>\n<details><summary>case."
        "resolved.toml</summary><pre>" +
-       escape(resolved_case) + "</pre></details>\n";
+       html_escape(resolved_case) + "</pre></details>\n";
 
   h += "<h2>Soil strength from the biaxial test</h2>\n<table><tr><th>source"
        "</th><th>φ_peak (°)</th><th>φ_crit (°)</th><th>critical state "
        "reached</th></tr><tr><td>" +
-       escape(st.value("source", "")) + "</td><td>" +
+       html_escape(st.value("source", "")) + "</td><td>" +
        num(st["phi_peak_deg"], "%.2f") + "</td><td>" +
        num(st["phi_crit_deg"], "%.2f") + "</td><td>" +
        (st.contains("critical_state_reached")
@@ -137,9 +116,10 @@ std::string report_html(const json& s, const ReportFigures& figures,
        "δ at peak</th><th>K_critical</th><th>tan δ critical</th><th>DLO "
        "(φ_crit)</th></tr>";
   for (const json& p : s["friction_series"])
-    h += "<tr><td>" + escape(p["condition"].get<std::string>()) + "</td><td>" +
-         num(p["wall_friction"], "%.2f") + "</td><td>" + interval(p["K_peak"]) +
-         "</td><td>" + num(p["tan_delta_peak"]["mean"]) + "</td><td>" +
+    h += "<tr><td>" + html_escape(p["condition"].get<std::string>()) +
+         "</td><td>" + num(p["wall_friction"], "%.2f") + "</td><td>" +
+         interval(p["K_peak"]) + "</td><td>" +
+         num(p["tan_delta_peak"]["mean"]) + "</td><td>" +
          interval(p["K_critical"]) + "</td><td>" +
          interval(p["tan_delta_critical"]) + "</td><td>" +
          num(p["DLO_K_phi_crit"]) + "</td></tr>";
@@ -149,11 +129,11 @@ std::string report_html(const json& s, const ReportFigures& figures,
        "<th>K</th><th>DEM peak / K</th><th>DEM 0.5 % / K</th><th>DEM "
        "critical / K</th></tr>\n";
   for (const json& r : s["comparison"])
-    h += "<tr><td>" + escape(r["method"].get<std::string>()) + "</td><td>" +
-         num(r["phi_deg"], "%.2f") + " (" +
-         escape(r["phi_from"].get<std::string>()) + ")</td><td>" +
+    h += "<tr><td>" + html_escape(r["method"].get<std::string>()) +
+         "</td><td>" + num(r["phi_deg"], "%.2f") + " (" +
+         html_escape(r["phi_from"].get<std::string>()) + ")</td><td>" +
          num(r["delta_deg"], "%.2f") + " (" +
-         escape(r["delta_from"].get<std::string>()) +
+         html_escape(r["delta_from"].get<std::string>()) +
          (r["delta_capped"].get<bool>() ? ", capped at φ" : "") + ")</td><td>" +
          num(r["K"]) + "</td><td>" + num(r["DEM_K_peak_over_K"], "%.2f") +
          "</td><td>" + num(r["DEM_K_half_percent_over_K"], "%.2f") +
@@ -162,8 +142,8 @@ std::string report_html(const json& s, const ReportFigures& figures,
   if (s.contains("dlo_failures") && !s["dlo_failures"].empty()) {
     h += "<p>DLO runs without an answer (their rows show –):</p><ul>";
     for (const json& f : s["dlo_failures"])
-      h += "<li>" + escape(f.value("run", "")) + ": " +
-           escape(f.value("message", "")) + "</li>";
+      h += "<li>" + html_escape(f.value("run", "")) + ": " +
+           html_escape(f.value("message", "")) + "</li>";
     h += "</ul>\n";
   }
 
@@ -184,8 +164,8 @@ std::string report_html(const json& s, const ReportFigures& figures,
   if (!figures.maps.empty()) {
     h += "<h2>Particle maps</h2>\n";
     for (const auto& [caption, svg] : figures.maps)
-      h += "<figure>" + inline_svg(svg) + "<figcaption>" + escape(caption) +
-           "</figcaption></figure>\n";
+      h += "<figure>" + inline_svg(svg) + "<figcaption>" +
+           html_escape(caption) + "</figcaption></figure>\n";
   }
 
   h += "<h2>Design check (EN 1997-1, Design Approach 1)</h2>\n";
@@ -197,20 +177,20 @@ std::string report_html(const json& s, const ReportFigures& figures,
          "per unit of factored action = K_p,d / γ_G; the smaller governs "
          "(slip-line values).</p>\n";
     for (const json& d : s["design_check"]) {
-      h += "<h3>" + escape(d["wall"].get<std::string>()) +
+      h += "<h3>" + html_escape(d["wall"].get<std::string>()) +
            "</h3>\n<table><tr>"
            "<th>combination</th><th>φ_d</th><th>δ_d</th><th>Rankine</th>"
            "<th>Coulomb</th><th>Powrie</th><th>Sokolovskii</th><th>DLO</th></"
            "tr>";
       for (const json& c : d["combinations"])
-        h += "<tr><td>" + escape(c["combination"].get<std::string>()) +
+        h += "<tr><td>" + html_escape(c["combination"].get<std::string>()) +
              "</td><td>" + num(c["phi_d"], "%.2f") + "</td><td>" +
              num(c["delta_d"], "%.2f") + "</td><td>" + num(c["rankine"]) +
              "</td><td>" + num(c["coulomb"]) + "</td><td>" + num(c["powrie"]) +
              "</td><td>" + num(c["sokolovskii"]) + "</td><td>" + num(c["dlo"]) +
              "</td></tr>";
       h += "</table>\n<p>Governing: <strong>" +
-           escape(d["governing"].get<std::string>()) +
+           html_escape(d["governing"].get<std::string>()) +
            "</strong>, design K_p per unit action " +
            num(d["design_K_per_unit_action"]) +
            ". DEM at d/H = 0.5 % / design = " +
@@ -228,8 +208,8 @@ std::string report_html(const json& s, const ReportFigures& figures,
   }
 
   h += "<h2>Run facts</h2>\n<table>";
-  h += "<tr><td>rampart</td><td>" + escape(s.value("rampart_version", "")) +
-       "</td></tr>";
+  h += "<tr><td>rampart</td><td>" +
+       html_escape(s.value("rampart_version", "")) + "</td></tr>";
   h += "<tr><td>seeds</td><td>" + std::to_string(dem.value("seeds", 0)) +
        "</td></tr>";
   h += "<tr><td>particles per seed</td><td>" +

@@ -91,4 +91,15 @@ MeanInterval mean_interval(const std::vector<double>& values, double level) {
   return m;
 }
 
+nlohmann::json interval_json(const MeanInterval& m) {
+  auto v = [](double x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+  };
+  return {{"mean", v(m.mean)},
+          {"ci95_low", v(m.low())},
+          {"ci95_high", v(m.high())},
+          {"sd", v(m.sd)},
+          {"n", m.n}};
+}
+
 }  // namespace rampart::compare

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "html_text.hpp"
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/plot.hpp"
 #include "rampart/compare/statistics.hpp"
@@ -19,19 +20,12 @@ std::optional<double> number(const std::string& s) {
   return v;
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    if (ch == '<')
-      out += "&lt;";
-    else if (ch == '>')
-      out += "&gt;";
-    else if (ch == '&')
-      out += "&amp;";
-    else
-      out += ch;
-  }
-  return out;
+// The colour of a report figure's k-th line or series.
+Colour line_colour(int k) {
+  static const Colour palette[] = {{0.12, 0.47, 0.71}, {0.85, 0.37, 0.01},
+                                   {0.11, 0.62, 0.47}, {0.46, 0.44, 0.70},
+                                   {0.91, 0.16, 0.54}, {0.40, 0.65, 0.12}};
+  return palette[k % 6];
 }
 
 int axis_index(const Study& s, const std::string& key) {
@@ -67,9 +61,10 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
   std::string table;
   if (!study.report.y.empty()) {
     table = "<h2>Means over the seeds</h2>\n<table><tr>";
-    for (int a : others) table += "<th>" + escape(study.axes[a].key) + "</th>";
+    for (int a : others)
+      table += "<th>" + html_escape(study.axes[a].key) + "</th>";
     for (const std::string& y : study.report.y)
-      table += "<th>" + escape(y) + " (n; 95 % interval)</th>";
+      table += "<th>" + html_escape(y) + " (n; 95 % interval)</th>";
     table += "</tr>\n";
     std::vector<std::string> order;
     std::map<std::string, std::vector<std::size_t>> groups;
@@ -83,7 +78,8 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
       const std::vector<std::size_t>& members = groups[key];
       table += "<tr>";
       for (int a : others)
-        table += "<td>" + escape(study.cases[members[0]].values[a]) + "</td>";
+        table +=
+            "<td>" + html_escape(study.cases[members[0]].values[a]) + "</td>";
       for (const std::string& y : study.report.y) {
         std::vector<double> v;
         for (std::size_t k : members) {
@@ -118,9 +114,6 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
   nlohmann::json figures = nlohmann::json::array();
   std::string svgs;
   const int group = axis_index(study, study.report.group);
-  static const Colour palette[] = {{0.12, 0.47, 0.71}, {0.85, 0.37, 0.01},
-                                   {0.11, 0.62, 0.47}, {0.46, 0.44, 0.70},
-                                   {0.91, 0.16, 0.54}, {0.40, 0.65, 0.12}};
   for (const std::string& x : study.report.x)
     for (const std::string& y : study.report.y) {
       const int x_axis = axis_index(study, x);
@@ -156,7 +149,7 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
         s.label = key.empty() ? y : key;
         s.marker = Marker::kDisc;
         s.line = x_axis >= 0;
-        s.colour = palette[colour++ % 6];
+        s.colour = line_colour(colour++);
         for (const auto& [xv, ys] : points)
           for (std::size_t r = 0; r < (x_axis >= 0 ? 1 : ys.size()); ++r) {
             const MeanInterval m =
@@ -190,8 +183,8 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
       "height:auto}table{border-collapse:collapse;font-size:0.9rem}td,th{"
       "border:1px solid #bbb;padding:0.2rem 0.5rem}</style></head><body>\n"
       "<h1>Study " +
-      escape(study.file.filename().string()) + "</h1>\n<p>" +
-      escape(status_line) +
+      html_escape(study.file.filename().string()) + "</h1>\n<p>" +
+      html_escape(status_line) +
       " Tables: study.csv (every run), study_means.csv.</p>\n" + svgs + table +
       "</body></html>\n";
   write_file_atomic(out / "study_report.html", html);
@@ -219,10 +212,6 @@ std::vector<NamedPlot> small_strain_fit_plots(const Study& study,
         .push_back({*e, *mn, *g0});
   }
   if (by_pressure.empty()) return {};
-  static const Colour palette[] = {{0.12, 0.47, 0.71},
-                                   {0.85, 0.37, 0.01},
-                                   {0.11, 0.62, 0.47},
-                                   {0.46, 0.44, 0.70}};
   auto fit_value = [&](const char* eq, const char* p) {
     return fits.at(eq).at("parameters").at(p).at("value").get<double>();
   };
@@ -239,7 +228,7 @@ std::vector<NamedPlot> small_strain_fit_plots(const Study& study,
     plot.y_label = "G0 (Pa)";
     int colour = 0;
     for (const auto& [sigma, points] : by_pressure) {
-      const Colour c = palette[colour++ % 4];
+      const Colour c = line_colour(colour++);
       PlotSeries s;
       s.label = "sigma0 = " + format_number(sigma) + " Pa";
       s.line = false;

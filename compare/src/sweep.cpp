@@ -101,6 +101,15 @@ std::string duration_text(double s) {
   return buf;
 }
 
+// The cases a sweep covers: `subset`, or every case.
+std::vector<std::size_t> case_indices(
+    const Study& study, const std::optional<std::vector<std::size_t>>& subset) {
+  if (subset) return *subset;
+  std::vector<std::size_t> all(study.cases.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  return all;
+}
+
 }  // namespace
 
 fs::path run_dir(const fs::path& out, const StudyCase& c) {
@@ -120,14 +129,8 @@ RunState run_state(const fs::path& out, const StudyCase& c) {
 std::vector<std::size_t> pending_cases(
     const Study& study, const fs::path& out, bool retry_failed,
     const std::optional<std::vector<std::size_t>>& subset) {
-  std::vector<std::size_t> all;
-  if (subset) {
-    all = *subset;
-  } else {
-    for (std::size_t k = 0; k < study.cases.size(); ++k) all.push_back(k);
-  }
   std::vector<std::size_t> out_list;
-  for (std::size_t k : all) {
+  for (std::size_t k : case_indices(study, subset)) {
     const RunState s = run_state(out, study.cases[k]);
     if (s == RunState::kMissing || (s == RunState::kFailed && retry_failed))
       out_list.push_back(k);
@@ -171,9 +174,11 @@ int next_attempt(const fs::path& out, const StudyCase& c) {
 }
 
 void record_run(const fs::path& out, const StudyCase& c, int exit_code,
-                const std::string& message, double seconds, int attempt) {
+                const std::string& message, int attempt) {
   const fs::path dir = run_dir(out, c);
   fs::create_directories(dir);
+  const auto timing = read_json(dir / "timing.json");
+  const double seconds = timing ? timing->value("seconds", NAN) : NAN;
   json r = {
       {"hash", c.hash},         {"status", exit_code == 0 ? "done" : "failed"},
       {"exit_code", exit_code}, {"message", message},
@@ -193,12 +198,9 @@ json run_sweep(const Study& study, const fs::path& out,
   // "done" counts every case that has ended, failures included; the
   // failures kept from an earlier sweep are among them.
   std::size_t done = total - todo.size(), failed = 0, ran = 0;
-  if (!options.retry_failed) {
-    std::vector<std::size_t> all(study.cases.size());
-    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
-    for (std::size_t k : subset ? *subset : all)
+  if (!options.retry_failed)
+    for (std::size_t k : case_indices(study, subset))
       failed += run_state(out, study.cases[k]) == RunState::kFailed;
-  }
   double cost_todo = 0, cost_done = 0;
   for (std::size_t k : todo) cost_todo += study.cases[k].expected_cost;
   const auto start = std::chrono::steady_clock::now();
@@ -225,9 +227,7 @@ json run_sweep(const Study& study, const fs::path& out,
   (void)run_in_processes(
       tasks, options.jobs, [&](std::size_t t, const TaskOutcome& o) {
         const StudyCase& c = study.cases[todo[t]];
-        const auto timing = read_json(run_dir(out, c) / "timing.json");
-        record_run(out, c, o.exit_code, o.message,
-                   timing ? timing->value("seconds", NAN) : NAN, attempts[t]);
+        record_run(out, c, o.exit_code, o.message, attempts[t]);
         ++done;
         ++ran;
         if (o.exit_code != 0) ++failed;

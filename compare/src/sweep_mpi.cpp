@@ -5,10 +5,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <deque>
-#include <fstream>
 #include <thread>
 
 #include "rampart/compare/sweep.hpp"
@@ -41,16 +39,6 @@ json receive_json(int from, int tag, int* source) {
   return json::parse(text);
 }
 
-double run_seconds(const fs::path& out, const StudyCase& c) {
-  std::ifstream in(run_dir(out, c) / "timing.json");
-  if (!in) return NAN;
-  try {
-    return json::parse(in).value("seconds", NAN);
-  } catch (const json::exception&) {
-    return NAN;
-  }
-}
-
 // A case running in a forked child of this rank (rank 0 polls it).
 struct Child {
   ChildTask task;
@@ -59,10 +47,6 @@ struct Child {
 
 Child start_child(const StudyCase& c, const fs::path& out, std::size_t k) {
   return {start_child_task([&] { run_study_case(c, out); }), k};
-}
-
-TaskOutcome finish_child(const Child& ch, int status) {
-  return finish_child_task(ch.task, status);
 }
 
 json outcome_json(const TaskOutcome& o) {
@@ -90,8 +74,7 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
       queue.push_front(k);
       return;
     }
-    record_run(out, study.cases[k], o.exit_code, o.message,
-               run_seconds(out, study.cases[k]), attempts[k]);
+    record_run(out, study.cases[k], o.exit_code, o.message, attempts[k]);
     ++ran;
     if (o.exit_code != 0) ++failed;
     std::fprintf(stderr, "rampart: sweep %zu/%zu runs done, %zu failed\n", ran,
@@ -115,7 +98,7 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
     if (own) {
       int status = 0;
       if (waitpid(own->task.pid, &status, WNOHANG) == own->task.pid) {
-        record(own->index, finish_child(*own, status));
+        record(own->index, finish_child_task(own->task, status));
         own.reset();
         idle = false;
       }
@@ -176,7 +159,7 @@ json work(const Study& study, const fs::path& out, int rank) {
     const Child ch = start_child(study.cases[k], out, k);
     int status = 0;
     waitpid(ch.task.pid, &status, 0);
-    result = outcome_json(finish_child(ch, status));
+    result = outcome_json(finish_child_task(ch.task, status));
     result["index"] = k;
     ++ran;
   }

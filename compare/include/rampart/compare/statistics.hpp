@@ -2,6 +2,7 @@
 // with its Student-t confidence interval.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <vector>
 
 namespace rampart::compare {
@@ -23,5 +24,9 @@ struct MeanInterval {
 // empty list gives n = 0 and NaN fields.
 MeanInterval mean_interval(const std::vector<double>& values,
                            double level = 0.95);
+
+// {"mean", "ci95_low", "ci95_high", "sd", "n"}, null for a value that is
+// not finite (NaN is not JSON).
+nlohmann::json interval_json(const MeanInterval& m);
 
 }  // namespace rampart::compare

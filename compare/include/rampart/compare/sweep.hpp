@@ -37,12 +37,13 @@ std::vector<std::size_t> pending_cases(
 // worker process to turn into its exit code).
 void run_study_case(const StudyCase& c, const std::filesystem::path& out);
 
-// Records how a run ended (run.json, written atomically). `attempt` counts
-// the runs of this case that ended (1 for the first; a retried failure
-// 2, ...); a run killed before it ended does not count.
+// Records how a run ended (run.json, written atomically), with the run's
+// own wall-clock from the timing.json run_study_case left (none for a run
+// that failed). `attempt` counts the runs of this case that ended (1 for
+// the first; a retried failure 2, ...); a run killed before it ended does
+// not count.
 void record_run(const std::filesystem::path& out, const StudyCase& c,
-                int exit_code, const std::string& message, double seconds,
-                int attempt);
+                int exit_code, const std::string& message, int attempt);
 
 // The attempt number the next run of a case will have.
 int next_attempt(const std::filesystem::path& out, const StudyCase& c);
