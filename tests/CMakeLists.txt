@@ -64,6 +64,7 @@ rampart_test(test_dem dem
   dem/test_contacts.cpp
   dem/test_deposition.cpp
   dem/test_wall_scene.cpp
+  dem/test_wall_settle.cpp
   dem/test_biaxial.cpp
 )
 

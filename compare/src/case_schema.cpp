@@ -98,6 +98,9 @@ std::vector<FieldSpec> build_schema() {
     real("wall.friction", 0.0, in(0, 1), "-; wall's local friction coefficient tan(delta_w)"),
     real("wall.velocity", 0.006, above(0), "m/s; wall speed"),
     real("wall.travel", 0.25, range(open(0), closed(1)), "-; wall travel as a fraction of the backfill width"),
+    text("wall.stop", "travel", one_of({"travel", "settled"}), "travel: the wall moves the whole travel; settled: it stops once K has settled (three windows after the peak agree within settle_tolerance; travel is the cap)"),
+    real("wall.settle_window", 0.05, range(open(0), closed(1)), "d/H; width of each of the three windows of the settle rule"),
+    real("wall.settle_tolerance", 0.1, range(open(0), closed(1)), "-; the three windows' mean K may differ by this fraction of their mean"),
 
     integer("biaxial.width_particles", 40, at_least(1), "-; specimen width in particle sizes (scaling ratio)"),
     real("biaxial.confining_pressure", 1000.0, above(0), "Pa"),

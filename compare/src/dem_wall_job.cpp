@@ -124,6 +124,23 @@ double wall_width_ratio(const Case& c) {
              static_cast<double>(c.get_int("wall.height_particles"));
 }
 
+namespace {
+// How the run ended its travel, with the criterion when a rule did.
+nlohmann::json stop_json(const dem::WallSceneOptions& o,
+                         const dem::WallSummary& s) {
+  nlohmann::json j = {{"rule", o.stop.when_settled ? "settled" : "travel"}};
+  if (!o.stop.when_settled) return j;
+  j["window_d_over_H"] = o.stop.window;
+  j["tolerance"] = o.stop.tolerance;
+  j["criterion"] =
+      "three consecutive windows after the peak, mean K within the "
+      "tolerance of their mean";
+  j["settled"] = s.settled;
+  j["d_over_H_stopped"] = s.d_over_h_final;
+  return j;
+}
+}  // namespace
+
 dem::WallSceneOptions dem_wall_options(const Case& c) {
   dem::WallSceneOptions o;
   o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed"));
@@ -137,6 +154,9 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   o.wall.friction = c.get_double("wall.friction");
   o.wall.velocity = c.get_double("wall.velocity");
   o.wall.travel = c.get_double("wall.travel");
+  o.stop.when_settled = c.get_string("wall.stop") == "settled";
+  o.stop.window = c.get_double("wall.settle_window");
+  o.stop.tolerance = c.get_double("wall.settle_tolerance");
   // Voronoi cells come from wall_backfill_from_case, not from the scene.
   read_scene_groups(c, &o.particles, &o.packing, &o.dem);
   o.output.interval = c.get_double("output.interval");
@@ -202,6 +222,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
       {"ms_per_step", s.ms_per_step},
       {"inertial_number", s.inertial_number},
       {"quasi_static", s.quasi_static},
+      {"stop", stop_json(o, s)},
       {"state_hash", std::to_string(r.final_hash)},
       {"termination", dem::termination_name(r.status.kind)},
       {"backfill", backfill_summary},

@@ -17,6 +17,43 @@ double earth_pressure_coefficient(double P, double e, double density,
   return 2.0 * P * (1.0 + e) / (density * gravity * H * H);
 }
 
+bool k_settled(const std::vector<WallRow>& rows, double window,
+               double tolerance, bool minimum) {
+  if (rows.empty() || !(window > 0.0)) return false;
+  const double end = rows.back().d_over_h;
+  double peak = 0.0, d_peak = 0.0;
+  bool first = true;
+  for (const WallRow& r : rows) {
+    if (r.d_over_h <= 0.0) continue;
+    if (first || (minimum ? r.K_mean < peak : r.K_mean > peak)) {
+      peak = r.K_mean;
+      d_peak = r.d_over_h;
+      first = false;
+    }
+  }
+  const double start = end - 3.0 * window;
+  if (first || start < d_peak - 1e-12 || start < 0.0) return false;
+  double sum[3] = {0, 0, 0};
+  int count[3] = {0, 0, 0};
+  for (const WallRow& r : rows) {
+    if (r.d_over_h <= start + 1e-12 || r.d_over_h <= 0.0) continue;
+    const int w =
+        std::min(2, static_cast<int>((r.d_over_h - start - 1e-12) / window));
+    sum[w] += r.K_mean;
+    ++count[w];
+  }
+  double lo = HUGE_VAL, hi = -HUGE_VAL, total = 0.0;
+  for (int w = 0; w < 3; ++w) {
+    if (count[w] < 3) return false;
+    const double m = sum[w] / count[w];
+    lo = std::min(lo, m);
+    hi = std::max(hi, m);
+    total += m;
+  }
+  const double mean = total / 3.0;
+  return mean > 0.0 && hi - lo <= tolerance * mean;
+}
+
 void summarise_rows(const std::vector<WallRow>& rows, WallSummary* s,
                     double window, bool minimum) {
   s->K_peak = 0.0;

@@ -82,6 +82,12 @@ bool WallSceneOptions::validate(std::string* why) const {
                        "must be in (0, 0.1] m/s");
   if (!in(w.travel, 0.0, 1.0) || w.travel == 0.0)
     return field_error(why, "wall.travel", w.travel, "must be in (0, 1]");
+  if (!in(stop.window, 0.0, 1.0) || stop.window == 0.0)
+    return field_error(why, "wall.settle_window", stop.window,
+                       "must be in (0, 1] (d/H)");
+  if (!in(stop.tolerance, 0.0, 1.0) || stop.tolerance == 0.0)
+    return field_error(why, "wall.settle_tolerance", stop.tolerance,
+                       "must be in (0, 1]");
   if (!validate_scene_groups(particles, packing, dem, ramp, seed, why))
     return false;
   if (!in(output.interval, 0.0, 1.0) || output.interval == 0.0)
@@ -447,6 +453,12 @@ RunStatus WallScene::move_wall() {
     if (d / H0_ >= next_k * interval - 1e-12 || done) {
       record(k);
       next_k = static_cast<long>(std::floor(d / H0_ / interval + 1e-9)) + 1;
+      if (options_.stop.when_settled &&
+          k_settled(result_.rows, options_.stop.window, options_.stop.tolerance,
+                    dir < 0.0)) {
+        settled_at_ = result_.rows.back().d_over_h;
+        return {Termination::kCompleted, "", k};
+      }
     }
     if (done) return {Termination::kCompleted, "", k};
     if (k >= options_.limits.max_steps) {
@@ -474,7 +486,13 @@ RunStatus WallScene::move_wall() {
 // --- summarise ----------------------------------------------------------
 void WallScene::summarise() {
   WallSummary& s = result_.summary;
-  summarise_rows(result_.rows, &s, 0.2,
+  // A settled run's critical state is the mean over the three windows the
+  // rule found settled; otherwise the last 20 % of the travel.
+  const double window =
+      settled_at_ > 0.0
+          ? std::min(1.0, 3.0 * options_.stop.window / settled_at_)
+          : 0.2;
+  summarise_rows(result_.rows, &s, window,
                  options_.wall.mode == WallMode::kActive);
   s.H0 = H0_;
   s.W = W_;
@@ -486,6 +504,8 @@ void WallScene::summarise() {
   s.inertial_number =
       result_.rows.empty() ? 0.0 : result_.rows.front().inertial_number;
   s.quasi_static = s.inertial_number < 1e-3;
+  s.settled = settled_at_ > 0.0;
+  s.settled_at_d_over_h = settled_at_;
 }
 
 WallResult run_wall_scene(const WallSceneOptions& options,

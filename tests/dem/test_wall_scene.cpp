@@ -27,8 +27,9 @@ WallSceneOptions small_passive() {
   o.wall.condition = WallCondition::kB;
   o.wall.height_particles = 6;
   o.wall.width_ratio = 2.5;
-  // Past the peak: K_mean peaks near d/H = 0.15-0.25 in this small
-  // backfill and falls to a plateau by d/H ~ 0.4; travel 0.2 W = 0.5 H.
+  // Past the peak: K_mean peaks near d/H = 0.16 in this small backfill
+  // and then swings between ~1 and ~5 (stick-slip of 237 particles);
+  // travel 0.2 W = 0.5 H.
   o.wall.travel = 0.2;
   o.wall.velocity = 0.012;  // I ~ 9e-4 at g = 1 m/s2, H = 7 m
   o.dem.gravity = 1.0;
@@ -207,6 +208,54 @@ TEST(WallScene, InSituVoronoiPackingIsPlacedNotDeposited) {
   EXPECT_NEAR(r.rows.front().H, 8.0, 0.05);
   EXPECT_LT(r.rows.front().e, 0.02);
   EXPECT_GT(r.rows.front().P, 0.0);
+}
+
+TEST(WallScene, StopWhenSettledEndsWhereTheRuleFirstHolds) {
+  // The small active backfill reaches its minimum K by d/H ~ 0.007 and
+  // recovers to a steady ~0.46 (the small passive one still swings
+  // between K = 1.1 and 4.7 at d/H 0.3-0.43, so no window rule settles
+  // it): windows of 0.002 d/H (10 rows each) within 10 %, a travel cap
+  // of d/H ~ 0.04.
+  WallSceneOptions o = small_active();
+  o.wall.travel = 0.03;
+  o.output.interval = 0.0002;
+  o.stop.when_settled = true;
+  o.stop.window = 0.002;
+  o.stop.tolerance = 0.1;
+  const WallResult r = run_wall_scene(o);
+  print("active B, stop when settled", r);
+  ASSERT_EQ(r.status.kind, Termination::kCompleted) << r.status.message;
+  const WallSummary& s = r.summary;
+  ASSERT_TRUE(s.settled);
+  EXPECT_EQ(s.settled_at_d_over_h, r.rows.back().d_over_h);
+  EXPECT_LT(s.d_final, o.wall.travel * s.W);
+  // The rule holds at the last row and at no earlier one.
+  EXPECT_TRUE(k_settled(r.rows, o.stop.window, o.stop.tolerance, true));
+  for (std::size_t n = 1; n < r.rows.size(); ++n)
+    ASSERT_FALSE(k_settled({r.rows.begin(), r.rows.begin() + n}, o.stop.window,
+                           o.stop.tolerance, true))
+        << n;
+  // K_critical is the mean over the three settled windows (the row on
+  // their lower edge counted in or out: d/H of the rows is only within
+  // float rounding of the edge).
+  const double from = s.settled_at_d_over_h - 3.0 * o.stop.window;
+  auto mean_from = [&](double edge) {
+    double sum = 0;
+    int count = 0;
+    for (const WallRow& row : r.rows)
+      if (row.d_over_h >= edge) {
+        sum += row.K_mean;
+        ++count;
+      }
+    return sum / count;
+  };
+  const double with_edge = mean_from(from - 0.5 * o.output.interval);
+  const double without_edge = mean_from(from + 0.5 * o.output.interval);
+  EXPECT_TRUE(std::abs(s.K_critical - with_edge) < 1e-12 ||
+              std::abs(s.K_critical - without_edge) < 1e-12)
+      << s.K_critical << " " << with_edge << " " << without_edge;
+  EXPECT_LT(s.K_critical, 1.0);
+  EXPECT_GT(s.K_critical, s.K_peak);  // active: the peak is the minimum
 }
 
 TEST(WallScene, SameSeedSameFinalHash) {

@@ -78,7 +78,8 @@ struct WallSummary {
   double K_peak = 0.0;  // largest K_mean over the rows
   double d_over_h_at_peak = 0.0;
   // The critical (final plateau) state: means over the rows of the last
-  // 20 % of the wall travel (d >= 0.8 d_final).
+  // 20 % of the wall travel (d >= 0.8 d_final), or of the settled windows
+  // when the stop-when-settled rule ended the run.
   double K_critical = 0.0;
   double delta_critical_deg = 0.0;  // atan(mean tan delta), degrees
   double K_at_half_percent = 0.0;   // K at d/H = 0.005, interpolated; NaN if
@@ -96,6 +97,9 @@ struct WallSummary {
   // quasi-static limit of methods §3.4, 1e-3.
   double inertial_number = 0.0;
   bool quasi_static = true;
+  // Stop-when-settled: whether the rule ended the run, and where.
+  bool settled = false;
+  double settled_at_d_over_h = 0.0;
 };
 
 // The K- and delta-parts of the summary from the rows (timing, counts and
@@ -104,6 +108,17 @@ struct WallSummary {
 // `minimum` picks the smallest K_mean as the peak (active mode).
 void summarise_rows(const std::vector<WallRow>& rows, WallSummary* summary,
                     double window = 0.2, bool minimum = false);
+
+// The stop-when-settled rule. Over the rows with d > 0 (K_mean of each
+// row is the mean over the steps since the previous one), the three
+// consecutive windows (d/H - 3w, d/H - 2w], (.. - 2w, .. - w] and
+// (.. - w, d/H] of the last row, each holding at least three rows and all
+// after the peak (the largest K_mean so far; the smallest with
+// `minimum`), have means K1, K2, K3 with max - min <= tolerance x their
+// mean. A K still falling (or rising) by more than the tolerance over
+// 3w, or swinging more than it between windows, keeps the wall moving.
+bool k_settled(const std::vector<WallRow>& rows, double window,
+               double tolerance, bool minimum = false);
 
 // Boundary codes in snapshot contacts, where a particle id would be.
 enum WallBoundary : int {

@@ -74,6 +74,17 @@ struct WallSceneOptions {
     double travel = 0.25;          // fraction of W; 0.25 passive, 0.002 active
   } wall;
 
+  // When the wall stops: after the whole travel, or as soon as K has
+  // settled (k_settled in wall_measurements.hpp: three consecutive
+  // windows of `window` d/H after the peak whose mean K agree within
+  // `tolerance`), the travel then being only the cap. A settled run's
+  // K_critical is the mean over those three windows.
+  struct Stop {
+    bool when_settled = false;
+    double window = 0.05;    // d/H, (0, 1]
+    double tolerance = 0.1;  // relative spread of the three means, (0, 1]
+  } stop;
+
   // Shared with the biaxial scene (scene_options.hpp).
   using Particles = SceneParticles;
   using Packing = ScenePacking;
@@ -187,6 +198,7 @@ class WallScene {
   BodyId base_ = kNoBody, right_ = kNoBody, left_ = kNoBody;
   BodyId wall_ = kNoBody, pusher_ = kNoBody, edge_ = kNoBody;
   long setup_steps_ = 0, motion_steps_ = 0;
+  double settled_at_ = 0.0;  // d/H where the settle rule stopped the wall
   double seconds_ = 0.0;
   std::vector<Vec2> start_position_;  // per packing index, at motion start
   std::vector<double> start_angle_;
