@@ -118,6 +118,7 @@ std::vector<FieldSpec> build_schema() {
     integer("dlo.nodes", 2000, at_least(4), "-; target number of nodes"),
     text("dlo.solver", "ipm", one_of({"ipm", "glpk", "ipopt"}), "LP solver"),
     boolean("dlo.adaptive", true, "add candidate lines and re-solve"),
+    real("dlo.tolerance", 1e-9, range(open(0), open(1e-3)), "-; relative LP tolerance and pricing threshold of the adaptive rounds"),
     real("dlo.time_limit", 0.0, at_least(0), "s; wall-clock limit of each LP solve, 0: none (a run past it fails, exit 3)"),
     real("dlo.phi", 30.0, range(open(0), open(90)), "deg; soil friction angle of the continuum"),
     real("dlo.cohesion", 0.0, at_least(0), "Pa; soil cohesion"),

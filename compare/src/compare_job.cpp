@@ -37,10 +37,12 @@ using nlohmann::json;
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
-json read_json_file(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw OutputError(p.string() + ": missing after its run finished");
-  return json::parse(in);
+json required_json(const fs::path& p) {
+  std::optional<json> j = read_json_file(p);
+  if (!j)
+    throw OutputError(p.string() +
+                      ": missing or unreadable after its run finished");
+  return *j;
 }
 
 // Named columns of a numeric CSV written by CsvWriter.
@@ -153,7 +155,7 @@ DemStats read_dem_stats(const std::vector<fs::path>& seed_dirs) {
       tan_peak, tan_crit;
   DemStats out;
   for (const fs::path& d : seed_dirs) {
-    const json s = read_json_file(d / "summary.json");
+    const json s = required_json(d / "summary.json");
     k_peak.push_back(s.at("K_peak").get<double>());
     k_crit.push_back(s.at("K_critical").get<double>());
     if (s.at("K_at_0.5pct").is_number())
@@ -407,7 +409,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
     const PhiDelta& q = pairs[k];
     const double dlo_K =
         dlo_outcomes[k].exit_code == 0
-            ? read_json_file(dlo_dirs[k] / "summary.json").at("K").get<double>()
+            ? required_json(dlo_dirs[k] / "summary.json").at("K").get<double>()
             : NAN;
     const EarthPressure r = rankine(q.phi), co = coulomb(q.phi, q.delta),
                         po = powrie(q.phi, q.delta);
@@ -442,7 +444,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
     p.k_critical = stats[k].k_crit;
     p.tan_delta_critical = stats[k].tan_delta_crit;
     p.dlo_K = dlo_outcomes[run].exit_code == 0
-                  ? read_json_file(dlo_dirs[run] / "summary.json")
+                  ? required_json(dlo_dirs[run] / "summary.json")
                         .at("K")
                         .get<double>()
                   : NAN;
@@ -459,7 +461,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
   if (in_situ) {
     std::vector<double> kb;
     for (const fs::path& d : block_dirs)
-      kb.push_back(read_json_file(d / "summary.json").at("K").get<double>());
+      kb.push_back(required_json(d / "summary.json").at("K").get<double>());
     const MeanInterval m = mean_interval(kb);
     blocks = {{"K", interval_json(m)}, {"runs", kb.size()}};
     // The blocks' strength is the interface friction, not a soil phi.

@@ -91,6 +91,7 @@ dlo::DloOptions dlo_solver_options(const Case& c) {
   o.solver = c.get_string("dlo.solver");
   o.adaptive = c.get_bool("dlo.adaptive");
   o.time_limit = c.get_double("dlo.time_limit");
+  o.tolerance = c.get_double("dlo.tolerance");
   return o;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <system_error>
 #include <utility>
 
@@ -274,6 +275,17 @@ fs::path write_error_file(const fs::path& dir, const std::exception& error) {
   const auto* input = dynamic_cast<const InputError*>(&error);
   return write_error_file(dir, exit_code_of(error), error.what(),
                           input != nullptr ? input->key() : std::string{});
+}
+
+std::optional<nlohmann::json> read_json_file(
+    const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace rampart::compare

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cairo_render.hpp"
 
@@ -99,9 +102,13 @@ void draw(const Plot& p, cairo_t* cr) {
   const double left = 70, top = 40, bottom = 55;
   const double right = std::clamp(widest + 16, 30.0, 0.45 * W);
   const double pw = W - left - right, ph = H - top - bottom;
+  // A log x axis works in log10 x (points at x <= 0 are left out).
+  auto fx = [&](double x) {
+    return !p.x_log ? x : x > 0 ? std::log10(x) : -HUGE_VAL;
+  };
   Range xr, yr;
   for (const PlotSeries& s : p.series) {
-    for (double v : s.x) xr.add(v);
+    for (double v : s.x) xr.add(fx(v));
     for (double v : s.y) yr.add(v);
   }
   // Error bars widen the range by at most half the data's span (a 95 %
@@ -118,23 +125,24 @@ void draw(const Plot& p, cairo_t* cr) {
     }
   }
   for (const PlotLevel& l : p.levels) yr.add(l.y);
-  for (const PlotMark& m : p.marks) xr.add(m.x);
+  for (const PlotMark& m : p.marks) xr.add(fx(m.x));
   for (const PlotPoint& q : p.points) {
-    xr.add(q.x);
+    xr.add(fx(q.x));
     yr.add(q.y);
   }
   if (xr.empty()) xr = {0, 1};
   if (yr.empty()) yr = {0, 1};
   if (p.y_from_zero) yr.lo = std::min(yr.lo, 0.0);
-  if (p.x_from_zero) xr.lo = std::min(xr.lo, 0.0);
+  if (p.x_from_zero && !p.x_log) xr.lo = std::min(xr.lo, 0.0);
   if (xr.hi == xr.lo) xr.hi = xr.lo + 1;
   if (yr.hi == yr.lo) yr.hi = yr.lo + 1;
-  const double xs = nice_step(xr.hi - xr.lo), ys = nice_step(yr.hi - yr.lo);
+  const double xs = p.x_log ? 1.0 : nice_step(xr.hi - xr.lo),
+               ys = nice_step(yr.hi - yr.lo);
   const double x0 = std::floor(xr.lo / xs) * xs,
                x1 = std::ceil(xr.hi / xs) * xs;
   const double y0 = std::floor(yr.lo / ys) * ys,
                y1 = std::ceil(yr.hi / ys) * ys;
-  auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
+  auto X = [&](double x) { return left + (fx(x) - x0) / (x1 - x0) * pw; };
   auto Y = [&](double y) { return top + (y1 - y) / (y1 - y0) * ph; };
 
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -144,13 +152,28 @@ void draw(const Plot& p, cairo_t* cr) {
   cairo_set_font_size(cr, 11);
   // Grid and ticks.
   cairo_set_line_width(cr, 0.5);
+  // Ticks at x (log: at the decades, and at 2 and 5 times them when the
+  // axis spans fewer than three decades).
+  std::vector<std::pair<double, std::string>> x_ticks;
   for (double x = x0; x <= x1 + 1e-9 * xs; x += xs) {
+    if (!p.x_log) {
+      x_ticks.emplace_back(x, tick_text(x, xs));
+      continue;
+    }
+    const double decade = std::pow(10.0, std::round(x));
+    for (double m : {1.0, 2.0, 5.0}) {
+      if (m > 1.0 && (x1 - x0 >= 3.0 || x >= x1 - 1e-9)) break;
+      const double v = m * decade;
+      x_ticks.emplace_back(v, tick_text(v, std::min(1.0, decade)));
+    }
+  }
+  for (const auto& [x, label] : x_ticks) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, X(x), top);
     cairo_line_to(cr, X(x), top + ph);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    text_at(cr, X(x), top + ph + 6, tick_text(x, xs), 0.5, 0.0);
+    text_at(cr, X(x), top + ph + 6, label, 0.5, 0.0);
   }
   for (double y = y0; y <= y1 + 1e-9 * ys; y += ys) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);

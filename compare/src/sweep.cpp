@@ -21,16 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::optional<json> read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return std::nullopt;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return std::nullopt;
-  }
-}
-
 // Wall-clock fields vary from run to run; they go to timings.csv.
 bool is_timing(const std::string& name) {
   const std::string last = name.substr(name.rfind('.') + 1);
@@ -117,11 +107,11 @@ fs::path run_dir(const fs::path& out, const StudyCase& c) {
 }
 
 RunState run_state(const fs::path& out, const StudyCase& c) {
-  const auto record = read_json(run_dir(out, c) / "run.json");
+  const auto record = read_json_file(run_dir(out, c) / "run.json");
   if (!record || record->value("hash", "") != c.hash) return RunState::kMissing;
   const std::string status = record->value("status", "");
   if (status == "failed") return RunState::kFailed;
-  if (status == "done" && read_json(run_dir(out, c) / "summary.json"))
+  if (status == "done" && read_json_file(run_dir(out, c) / "summary.json"))
     return RunState::kDone;
   return RunState::kMissing;
 }
@@ -168,7 +158,7 @@ void run_study_case(const StudyCase& c, const fs::path& out) {
 }
 
 int next_attempt(const fs::path& out, const StudyCase& c) {
-  const auto record = read_json(run_dir(out, c) / "run.json");
+  const auto record = read_json_file(run_dir(out, c) / "run.json");
   if (!record || record->value("hash", "") != c.hash) return 1;
   return record->value("attempt", 1) + 1;
 }
@@ -177,7 +167,7 @@ void record_run(const fs::path& out, const StudyCase& c, int exit_code,
                 const std::string& message, int attempt) {
   const fs::path dir = run_dir(out, c);
   fs::create_directories(dir);
-  const auto timing = read_json(dir / "timing.json");
+  const auto timing = read_json_file(dir / "timing.json");
   const double seconds = timing ? timing->value("seconds", NAN) : NAN;
   json r = {
       {"hash", c.hash},         {"status", exit_code == 0 ? "done" : "failed"},
@@ -224,8 +214,19 @@ json run_sweep(const Study& study, const fs::path& out,
                  total, failed, left.c_str());
   };
   progress();
+  std::size_t not_started = 0;
+  TaskGate gate = nullptr;
+  if (options.may_start)
+    gate = [&](std::size_t t) {
+      const StudyCase& c = study.cases[todo[t]];
+      if (options.may_start(c)) return true;
+      ++not_started;
+      cost_todo -= c.expected_cost;
+      return false;
+    };
   (void)run_in_processes(
-      tasks, options.jobs, [&](std::size_t t, const TaskOutcome& o) {
+      tasks, options.jobs,
+      [&](std::size_t t, const TaskOutcome& o) {
         const StudyCase& c = study.cases[todo[t]];
         record_run(out, c, o.exit_code, o.message, attempts[t]);
         ++done;
@@ -233,12 +234,14 @@ json run_sweep(const Study& study, const fs::path& out,
         if (o.exit_code != 0) ++failed;
         cost_done += c.expected_cost;
         progress();
-      });
+      },
+      gate);
   json summary = {{"cases", total},
                   {"ran", ran},
                   {"done", done - failed},
-                  {"failed", failed}};
-  if (!options.shard) (void)collect_study(study, out);
+                  {"failed", failed},
+                  {"not_started", not_started}};
+  if (!options.shard && options.collect) (void)collect_study(study, out);
   return summary;
 }
 
@@ -254,7 +257,7 @@ json collect_study(const Study& study, const fs::path& out) {
     states.push_back(s);
     std::map<std::string, std::string> f;
     if (s == RunState::kDone) {
-      const json summary = *read_json(run_dir(out, c) / "summary.json");
+      const json summary = *read_json_file(run_dir(out, c) / "summary.json");
       flatten(summary, "", prefix, &f);
     }
     for (const auto& [k, v] : f)
@@ -272,7 +275,7 @@ json collect_study(const Study& study, const fs::path& out) {
   std::size_t n_done = 0, n_failed = 0, n_missing = 0;
   for (std::size_t k = 0; k < study.cases.size(); ++k) {
     const StudyCase& c = study.cases[k];
-    const auto record = read_json(run_dir(out, c) / "run.json");
+    const auto record = read_json_file(run_dir(out, c) / "run.json");
     std::vector<std::string> cells = {c.hash};
     for (const std::string& v : c.values) cells.push_back(v);
     cells.push_back(state_name(states[k]));
@@ -334,7 +337,7 @@ json collect_study(const Study& study, const fs::path& out) {
     try {
       const json b = run_biaxial_study(done, out / "biaxial");
       summary["biaxial_study"] = "biaxial/summary.json";
-      if (const auto fits = read_json(out / "biaxial" / "fits.json"))
+      if (const auto fits = read_json_file(out / "biaxial" / "fits.json"))
         extra = small_strain_fit_plots(study, rows, (*fits)["all"]);
     } catch (const std::exception& e) {
       summary["biaxial_study_error"] = e.what();

@@ -64,7 +64,7 @@ TaskOutcome finish_child_task(const ChildTask& child, int status) {
 
 std::vector<TaskOutcome> run_in_processes(
     const std::vector<std::function<void()>>& tasks, int jobs,
-    const TaskDone& on_done) {
+    const TaskDone& on_done, const TaskGate& may_start) {
   if (jobs <= 0) jobs = static_cast<int>(std::thread::hardware_concurrency());
   if (jobs <= 0) jobs = 1;
   std::vector<TaskOutcome> out(tasks.size());
@@ -72,10 +72,16 @@ std::vector<TaskOutcome> run_in_processes(
   std::size_t next = 0;
   while (next < tasks.size() || !running.empty()) {
     while (next < tasks.size() && static_cast<int>(running.size()) < jobs) {
+      if (may_start && !may_start(next)) {
+        out[next] = {kNotStarted, "not started", false};
+        ++next;
+        continue;
+      }
       const ChildTask child = start_child_task(tasks[next]);
       running[child.pid] = {next, child};
       ++next;
     }
+    if (running.empty()) break;
     int status = 0;
     const pid_t done = waitpid(-1, &status, 0);
     if (done < 0) break;

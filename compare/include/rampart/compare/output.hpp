@@ -7,6 +7,7 @@
 #include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -80,6 +81,10 @@ void write_file_atomic(const std::filesystem::path& path,
 // Pretty JSON (2-space indent, trailing newline), written atomically.
 void write_json_atomic(const std::filesystem::path& path,
                        const nlohmann::json& value);
+
+// The JSON in a file; nullopt when it is missing or does not parse (e.g.
+// a run's summary that was never written).
+std::optional<nlohmann::json> read_json_file(const std::filesystem::path& path);
 
 // A numeric table with a fixed header. Rows are formatted as they arrive so
 // long series do not keep doubles and text twice.

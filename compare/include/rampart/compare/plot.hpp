@@ -59,6 +59,7 @@ struct Plot {
   double width = 720, height = 450;  // pt (PDF, SVG) or px (PNG)
   bool y_from_zero = true;
   bool x_from_zero = false;
+  bool x_log = false;        // logarithmic x axis (x > 0; x_from_zero ignored)
   bool legend_left = false;  // legend in the top left corner
 };
 

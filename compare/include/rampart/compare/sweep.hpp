@@ -11,6 +11,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -53,12 +54,16 @@ struct SweepOptions {
   bool retry_failed = false;
   std::optional<Shard> shard;  // only this shard's cases; no collect
   bool quiet = false;          // no progress line
+  // Asked before each run starts; false leaves it unstarted (no record,
+  // so a later sweep runs it). The summary counts them as "not_started".
+  std::function<bool(const StudyCase&)> may_start;
+  bool collect = true;  // assemble study.csv and the report afterwards
 };
 
 // Runs what is pending with `jobs` worker processes, a progress line on
 // stderr after each run (done/total, failures, time left); then, unless
-// sharded, collects the study. Returns {"cases", "ran", "done",
-// "failed"}.
+// sharded (or options.collect is false), collects the study. Returns
+// {"cases", "ran", "done", "failed", "not_started"}.
 nlohmann::json run_sweep(const Study& study, const std::filesystem::path& out,
                          const SweepOptions& options);
 

@@ -31,12 +31,19 @@ TaskOutcome finish_child_task(const ChildTask& child, int status);
 
 // Called in the parent as each task ends, in the order they end.
 using TaskDone = std::function<void(std::size_t task, const TaskOutcome&)>;
+// Asked in the parent just before a task would start; false leaves it
+// unstarted (e.g. a time budget spent).
+using TaskGate = std::function<bool(std::size_t task)>;
+// The exit code of a task the gate kept from starting.
+inline constexpr int kNotStarted = -1;
 
-// Runs every task; returns one outcome per task in order. jobs <= 0: the
-// number of cores. A task that throws exits with exit_code_of(error) and
-// its message is passed back through a pipe.
+// Runs every task (that `may_start` lets start, when given); returns one
+// outcome per task in order (kNotStarted for those it kept back; on_done
+// is not called for them). jobs <= 0: the number of cores. A task that
+// throws exits with exit_code_of(error) and its message is passed back
+// through a pipe.
 std::vector<TaskOutcome> run_in_processes(
     const std::vector<std::function<void()>>& tasks, int jobs,
-    const TaskDone& on_done = nullptr);
+    const TaskDone& on_done = nullptr, const TaskGate& may_start = nullptr);
 
 }  // namespace rampart::compare
