@@ -28,6 +28,9 @@ add_library(rampart_compare STATIC
   src/run_scene.cpp
   src/study.cpp
   src/sweep.cpp
+  src/tradeoff.cpp
+  src/tradeoff_knobs.cpp
+  src/tradeoff_tables.cpp
   src/sweep_mpi.cpp
   src/study_report.cpp
   src/friction_series.cpp

@@ -35,6 +35,7 @@ rampart_test(test_compare compare
   compare/test_strength_source.cpp
   compare/test_field_maps.cpp
   compare/test_study.cpp
+  compare/test_worker_pool.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
@@ -48,6 +49,13 @@ target_compile_definitions(test_sweep PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_sweep rampart)
+
+# The speed-accuracy measurement on a small wall within a budget.
+rampart_test(test_tradeoff tradeoff compare/test_tradeoff.cpp)
+target_compile_definitions(test_tradeoff PRIVATE
+  RAMPART_BINARY="$<TARGET_FILE:rampart>"
+  RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_tradeoff rampart)
 
 set(RAMPART_TEST_LIBS rampart_dlo)
 rampart_test(test_dlo dlo

@@ -21,6 +21,7 @@
 #include "rampart/compare/study.hpp"
 #include "rampart/compare/sweep.hpp"
 #include "rampart/compare/sweep_mpi.hpp"
+#include "rampart/compare/tradeoff.hpp"
 #include "rampart/default_case.hpp"
 #include "rampart/version.hpp"
 
@@ -321,6 +322,37 @@ int main(int argc, char** argv) {
   slurm_opt->excludes(mpi_opt);
   sweep->add_flag("--json", sweep_json, "print the summary JSON on stdout");
 
+  // rampart bench tradeoff [--case F] [--budget MINUTES] [--seeds N]
+  //   [--jobs N] [--set k=v]... --out DIR [--json]
+  auto* bench_cmd =
+      app.add_subcommand("bench", "measurements of rampart itself");
+  bench_cmd->require_subcommand(1);
+  auto* tradeoff = bench_cmd->add_subcommand(
+      "tradeoff",
+      "speed against accuracy: every numerical knob of the DEM, the DLO and "
+      "the characteristics around a wall case, within a time budget; "
+      "tradeoff.csv, tradeoff.md and Pareto figures");
+  std::string tradeoff_case, tradeoff_out;
+  std::vector<std::string> tradeoff_overrides;
+  rc::TradeoffOptions tradeoff_options;
+  bool tradeoff_json = false;
+  tradeoff->add_option("--case", tradeoff_case,
+                       "wall or compare case (TOML); none: the built-in "
+                       "default comparison (cases/compare.toml)");
+  tradeoff->add_option("--budget", tradeoff_options.budget_minutes,
+                       "minutes of wall clock for the whole measurement "
+                       "(default 30)");
+  tradeoff->add_option("--seeds", tradeoff_options.seeds,
+                       "DEM seeds per setting (default: compare.seeds, at "
+                       "least 2)");
+  tradeoff->add_option("--jobs", tradeoff_options.jobs,
+                       "worker processes (default: the number of cores)");
+  tradeoff->add_option("--set", tradeoff_overrides,
+                       "override a case field: key.path=value (repeatable)");
+  tradeoff->add_option("--out", tradeoff_out, "output folder")->required();
+  tradeoff->add_flag("--json", tradeoff_json,
+                     "print the summary JSON on stdout");
+
   // rampart dem wall --case F [--set k=v]... --out DIR [--json]
   auto* dem_cmd = app.add_subcommand("dem", "discrete element scenes (Box2D)");
   dem_cmd->require_subcommand(1);
@@ -531,6 +563,18 @@ int main(int argc, char** argv) {
       o.retry_failed = sweep_retry;
       if (!sweep_shard.empty()) o.shard = rc::parse_shard(sweep_shard);
       report(rc::run_sweep(study, dir, o), dir, sweep_json);
+    });
+  }
+  if (*tradeoff) {
+    const fs::path dir = tradeoff_out;
+    return guarded(dir, [&] {
+      const rc::Case c =
+          tradeoff_case.empty()
+              ? rc::load_case_string(rampart::kDefaultCase, tradeoff_overrides)
+              : rc::load_case_file(tradeoff_case, tradeoff_overrides);
+      report(rc::run_tradeoff(c, dir, tradeoff_options), dir, tradeoff_json);
+      std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string()
+                << "\n";
     });
   }
   if (*compare) {

@@ -126,7 +126,9 @@ std::vector<FieldSpec> build_schema() {
     real("dlo.delta", 0.0, range(closed(0), open(90)), "deg; wall interface friction angle, <= phi"),
     real("dlo.base_phi", -1.0, below(90), "deg; base interface friction, < 0: phi"),
     real("dlo.height", 0.0, at_least(0), "m; retained height, 0: wall.height_particles x particles.size"),
-    real("dlo.width", 0.0, at_least(0), "m; backfill width, 0: wall.width_ratio x height"),
+    real("dlo.width", 0.0, at_least(0), "m; backfill width, 0: from dlo.width_from"),
+    text("dlo.width_from", "ratio", one_of({"ratio", "mechanism"}), "with dlo.width = 0: ratio: wall.width_ratio x height; mechanism: the reach of Coulomb's critical plane at dlo.phi and dlo.delta, plus width_margin (nodes only where a mechanism can go)"),
+    real("dlo.width_margin", 0.25, in(0, 10), "-; fraction of the Coulomb wedge's reach added beyond it (width_from = mechanism)"),
     real("dlo.raise", 0.0, at_least(0), "m; condition B wall base above the base, 0: 5 x particles.size"),
     real("dlo.surcharge", 0.0, at_least(0), "Pa; uniform load on the backfill surface"),
 

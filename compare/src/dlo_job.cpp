@@ -1,7 +1,9 @@
 #include "rampart/compare/dlo_job.hpp"
 
 #include <cmath>
+#include <numbers>
 
+#include "rampart/compare/earth_pressure.hpp"
 #include "rampart/dlo/mechanism.hpp"
 #include "rampart/version.hpp"
 
@@ -66,6 +68,20 @@ dlo::WallOptions dlo_wall_options(const Case& c) {
   w.width = c.get_double("dlo.width") > 0
                 ? c.get_double("dlo.width")
                 : c.get_double("wall.width_ratio") * w.height;
+  if (c.get_double("dlo.width") <= 0 &&
+      c.get_string("dlo.width_from") == "mechanism") {
+    // As far as Coulomb's critical plane through the toe reaches, plus
+    // the margin: his planar wedge reaches further than the curved
+    // mechanisms of a rough wall, so a domain this wide holds them.
+    const bool passive = c.get_string("wall.mode") != "active";
+    const double t =
+        coulomb_critical_plane_deg(c.get_double("dlo.phi"),
+                                   c.get_double("dlo.delta"), passive) *
+        std::numbers::pi / 180.0;
+    w.width =
+        std::max(0.5, (1.0 + c.get_double("dlo.width_margin")) / std::tan(t)) *
+        w.height;
+  }
   w.condition = c.get_string("wall.condition")[0];
   w.raise =
       c.get_double("dlo.raise") > 0 ? c.get_double("dlo.raise") : 5.0 * size;

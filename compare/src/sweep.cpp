@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "csv_text.hpp"
 #include "rampart/compare/biaxial_study.hpp"
 #include "rampart/compare/compare_job.hpp"
 #include "rampart/compare/run_scene.hpp"
@@ -51,22 +52,6 @@ void flatten(const json& j, const std::string& prefix, const std::string& out,
       (*fields)[name] = "";
     }
   }
-}
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string line;
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    if (k) line += ',';
-    line += csv_cell(cells[k]);
-  }
-  return line + "\n";
 }
 
 const char* state_name(RunState s) {

@@ -15,9 +15,11 @@
 //   dlo  (the case's wall geometry at phi_crit, delta = atan(wall
 //        friction)) dlo.nodes 250 .. 8000; adaptive vs the full LP at 250,
 //        500 and the case's nodes (at most 1000: the full LP holds every
-//        node pair); dlo.solver; dlo.tolerance 1e-4 .. 1e-9
-//   characteristics  (Sokolovskii at the same phi and delta) the net from
-//        12 x 6 to 1600 x 800 (surface points x fan lines)
+//        node pair); dlo.solver; dlo.tolerance 1e-4 .. 1e-9; the
+//        domain's width from the Coulomb wedge's reach or the case's box
+//   characteristics  (Sokolovskii at the same phi and delta, and at
+//        delta = 2/3 phi) the net from 12 x 6 to 1600 x 800 (surface
+//        points x fan lines)
 //
 // Per setting: seconds per run (wall clock, measured inside the runs of
 // one sweep, so settings compare side by side), K_peak and K_critical
