@@ -9,6 +9,7 @@
 #include "rampart/compare/case_file.hpp"
 #include "rampart/compare/characteristics.hpp"
 #include "rampart/compare/dem_wall_job.hpp"
+#include "rampart/compare/dlo_job.hpp"
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/dlo/dlo.hpp"
 #include "rampart/dlo/scenes.hpp"
@@ -163,6 +164,44 @@ TEST(EarthPressure, WallWidthFromTheMechanism) {
   c.set("wall.mode", std::string("active"));
   EXPECT_NEAR(wall_width_ratio(c),
               1.0 / std::tan((45.0 + 35.0 / 2) * M_PI / 180.0) + 5.0 / 8, 1e-9);
+}
+
+TEST(EarthPressure, DloWidthFromTheMechanismHoldsItsWedge) {
+  // dlo.width_from = "mechanism": W = 1.25 H cot t, t Coulomb's critical
+  // plane (Rankine's 45 +- phi/2 for a smooth wall): 1.25 x 8 x sqrt(3)
+  // passive, 1.25 x 8 / sqrt(3) active at phi = 30.
+  auto wall = [](const char* mode) {
+    return load_case_string(std::string(R"(
+[scene]
+kind = "dlo-wall"
+[wall]
+condition = "A"
+height_particles = 8
+mode = ")") + mode + R"("
+[dlo]
+phi = 30.0
+nodes = 500
+width_from = "mechanism"
+)");
+  };
+  // (The plane comes from a numerical search: 1e-8 relative.)
+  EXPECT_NEAR(dlo_wall_options(wall("passive")).width, 10.0 * std::sqrt(3.0),
+              1e-6);
+  EXPECT_NEAR(dlo_wall_options(wall("active")).width, 10.0 / std::sqrt(3.0),
+              1e-6);
+  // The narrow box still holds the active mechanism: the DLO's thrust
+  // stays a lower bound on Rankine's exact 1/3 and, its 500 nodes closer
+  // together, within 0.05 % of it (the 4 H box gives 0.2 % low at 500).
+  const Case c = wall("active");
+  const dlo::DloResult r = dlo::solve_dlo(
+      dlo::wall_problem(dlo_wall_options(c)), dlo_solver_options(c));
+  ASSERT_EQ(r.termination, dlo::LpTermination::kOptimal) << r.message;
+  // Active: the block moves along -x, the soil's force on the wall is
+  // minus the block's.
+  const double K =
+      earth_pressure_coefficient(dlo_wall_options(c), -r.block_force);
+  EXPECT_LE(K, (1.0 / 3.0) * (1 + 1e-6));
+  EXPECT_GE(K, (1.0 / 3.0) * (1 - 5e-4));
 }
 
 }  // namespace
