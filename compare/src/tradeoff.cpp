@@ -177,7 +177,8 @@ class Tradeoff {
     std::vector<StudyCase> rest;
     for (const auto& [hash, sc] : selected_) rest.push_back(sc);
     sweep(rest, [this](const StudyCase& c) {
-      return elapsed() + c.expected_cost / kParallelEfficiency <= budget_;
+      return elapsed() + c.expected_cost / kParallelEfficiency <=
+             budget_ - kReserveSeconds;
     });
 
     // 4. The characteristics, in this process (milliseconds each): at the

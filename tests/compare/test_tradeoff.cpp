@@ -109,13 +109,14 @@ TEST(Tradeoff, SmallWallWithinItsBudget) {
 
   const std::vector<Row> rows = read_csv(d / "out" / "tradeoff.csv");
   std::set<std::string> knobs;
-  std::map<std::string, int> references, bases;
+  std::map<std::string, int> references, bases, finished;
   const double rankine = std::pow(std::tan(M_PI / 4 + M_PI / 12), 2);  // 3
   for (const Row& row : rows) {
     const std::string key = row.at("model") + "/" + row.at("knob");
     knobs.insert(key);
     references[key] += row.at("reference") == "true";
     bases[key] += row.at("base") == "true";
+    finished[key] += row.at("status") == "done";
     const std::string& status = row.at("status");
     if (status == "done") {
       EXPECT_GT(num(row, "seconds"), 0.0) << key;
@@ -161,11 +162,13 @@ TEST(Tradeoff, SmallWallWithinItsBudget) {
         "dlo/dlo.width_from", "characteristics/net at the case's delta",
         "characteristics/net at delta = 2/3 phi"})
     EXPECT_TRUE(knobs.count(k)) << k;
-  // Every knob has its reference (the base runs finish first) and the
-  // case's own value among its settings, but the skin (not applicable
-  // here) and the adaptive-against-full pairs at other node counts.
+  // Every knob with a finished setting has one reference (those holding
+  // the base runs always do), and the case's own value among its
+  // settings, but the skin (not applicable here) and the
+  // adaptive-against-full pairs at other node counts.
   for (const auto& [k, n] : references) {
-    if (k != "dem/packing.skin") {
+    EXPECT_EQ(n, finished.at(k) > 0 ? 1 : 0) << k;
+    if (bases.at(k) > 0) {
       EXPECT_EQ(n, 1) << k;
     }
   }

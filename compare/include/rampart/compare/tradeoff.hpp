@@ -33,7 +33,8 @@
 // iterations for the DEM, nodes^1.5 for the DLO); the other settings are
 // then taken cheapest first while their predicted time, spread over the
 // workers, fits what is left, and a run that would end past the budget
-// is not started. What was left out is in the table with its predicted
+// (less 15 s kept for the characteristics and the tables) is not
+// started. What was left out is in the table with its predicted
 // time. Runs live in DIR/runs/<hash>/ like a sweep's, so running again
 // with a larger budget only adds what is missing.
 //
