@@ -4,11 +4,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "angles.hpp"
 #include "friction_series.hpp"
 #include "rampart/compare/characteristics.hpp"
 #include "rampart/compare/dem_biaxial_job.hpp"
@@ -33,9 +33,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
-double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 json required_json(const fs::path& p) {
   std::optional<json> j = read_json_file(p);
@@ -330,11 +327,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
   dem_summary["dlo_width"] = rounded(W);
   // The DLO of configuration k's geometry.
   auto dlo_case_of = [&](std::size_t k, double phi, double delta) {
-    Case d = configuration_case(c, configs[k]);
-    d.set("scene.kind", std::string("dlo-wall"));
-    d.set("dlo.phi", phi);
-    d.set("dlo.delta", std::min(delta, phi));
-    d.set("dlo.base_phi", deg(std::atan(c.get_double("particles.friction"))));
+    Case d = dlo_wall_case_for(configuration_case(c, configs[k]), phi, delta);
     d.set("dlo.height", rounded(stats[k].H0));
     d.set("dlo.width", rounded(stats[k].W));
     if (configs[k].condition == "B") d.set("dlo.raise", 5.0 * particle_size);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "angles.hpp"
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/voronoi_backfill.hpp"
 #include "rampart/version.hpp"
@@ -115,10 +116,9 @@ double wall_width_ratio(const Case& c) {
   const double phi = c.get_double("wall.mechanism_phi");
   const double contact = std::sqrt(c.get_double("wall.friction") *
                                    c.get_double("particles.friction"));
-  const double delta = std::min(phi, std::atan(contact) * 180.0 / M_PI);
+  const double delta = std::min(phi, deg(std::atan(contact)));
   const bool passive = c.get_string("wall.mode") == "passive";
-  const double t =
-      coulomb_critical_plane_deg(phi, delta, passive) * M_PI / 180.0;
+  const double t = rad(coulomb_critical_plane_deg(phi, delta, passive));
   return 1.0 / std::tan(t) +
          c.get_double("wall.width_margin") /
              static_cast<double>(c.get_int("wall.height_particles"));

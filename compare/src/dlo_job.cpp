@@ -1,8 +1,10 @@
 #include "rampart/compare/dlo_job.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <string>
 
+#include "angles.hpp"
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/dlo/mechanism.hpp"
 #include "rampart/version.hpp"
@@ -74,10 +76,8 @@ dlo::WallOptions dlo_wall_options(const Case& c) {
     // the margin: his planar wedge reaches further than the curved
     // mechanisms of a rough wall, so a domain this wide holds them.
     const bool passive = c.get_string("wall.mode") != "active";
-    const double t =
-        coulomb_critical_plane_deg(c.get_double("dlo.phi"),
-                                   c.get_double("dlo.delta"), passive) *
-        std::numbers::pi / 180.0;
+    const double t = rad(coulomb_critical_plane_deg(
+        c.get_double("dlo.phi"), c.get_double("dlo.delta"), passive));
     w.width =
         std::max(0.5, (1.0 + c.get_double("dlo.width_margin")) / std::tan(t)) *
         w.height;
@@ -99,6 +99,16 @@ dlo::WallOptions dlo_wall_options(const Case& c) {
     throw InputError((key == "wall.condition" ? "wall." : "dlo.") + why, key);
   }
   return w;
+}
+
+Case dlo_wall_case_for(const Case& c, double phi_deg, double delta_deg) {
+  Case d = c;
+  d.set("scene.kind", std::string("dlo-wall"));
+  d.set("dlo.phi", phi_deg);
+  d.set("dlo.delta", std::min(delta_deg, phi_deg));
+  d.set("dlo.base_phi", deg(std::atan(c.get_double("particles.friction"))));
+  d.validate();
+  return d;
 }
 
 dlo::DloOptions dlo_solver_options(const Case& c) {

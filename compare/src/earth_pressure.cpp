@@ -1,15 +1,10 @@
 #include "rampart/compare/earth_pressure.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "angles.hpp"
 
 namespace rampart::compare {
-namespace {
-
-double rad(double deg) { return deg * std::numbers::pi / 180.0; }
-
-}  // namespace
-
 bool valid_friction_angles(double phi, double delta, std::string* why) {
   if (!(phi > 0.0 && phi < 90.0)) {
     if (why) *why = "phi = " + std::to_string(phi) + ": must be in (0, 90) deg";
@@ -52,8 +47,7 @@ EarthPressure powrie(double phi_deg, double delta_deg) {
 
 double coulomb_critical_plane_deg(double phi_deg, double delta_deg,
                                   bool passive) {
-  const double phi = phi_deg * M_PI / 180.0,
-               td = std::tan(delta_deg * M_PI / 180.0);
+  const double phi = rad(phi_deg), td = std::tan(rad(delta_deg));
   auto K = [&](double t) {
     return passive ? std::tan(t + phi) / std::tan(t) /
                          (1.0 - td * std::tan(t + phi))
@@ -87,7 +81,7 @@ double coulomb_critical_plane_deg(double phi_deg, double delta_deg,
       fb = K(b);
     }
   }
-  return 0.5 * (lo + hi) * 180.0 / M_PI;
+  return deg(0.5 * (lo + hi));
 }
 
 }  // namespace rampart::compare

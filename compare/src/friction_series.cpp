@@ -1,8 +1,8 @@
 #include "friction_series.hpp"
 
 #include <cmath>
-#include <numbers>
 
+#include "angles.hpp"
 #include "rampart/compare/characteristics.hpp"
 #include "rampart/compare/earth_pressure.hpp"
 #include "rampart/compare/output.hpp"
@@ -17,8 +17,6 @@ constexpr Colour kConditionA{0.12, 0.47, 0.71}, kConditionB{0.85, 0.37, 0.01};
 Colour condition_colour(const std::string& c) {
   return c == "A" ? kConditionA : kConditionB;
 }
-
-double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // Markers of one DEM measure (x and y intervals) in one condition.
 PlotSeries dem_series(const std::vector<FrictionSeriesPoint>& points,

@@ -5,19 +5,20 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <numbers>
 #include <optional>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "angles.hpp"
 #include "rampart/compare/characteristics.hpp"
+#include "rampart/compare/dlo_job.hpp"
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/statistics.hpp"
 #include "rampart/compare/strength_source.hpp"
 #include "rampart/compare/study.hpp"
 #include "rampart/compare/sweep.hpp"
+#include "rampart/compare/worker_pool.hpp"
 #include "rampart/version.hpp"
 #include "tradeoff_knobs.hpp"
 #include "tradeoff_tables.hpp"
@@ -36,8 +37,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kParallelEfficiency = 0.7;
 // Kept back for the characteristics and the tables.
 constexpr double kReserveSeconds = 15.0;
-
-double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 StudyCase study_case(const Case& c, double predicted) {
   StudyCase sc;
@@ -118,12 +117,6 @@ struct DloCost {
   }
 };
 
-double mean_of(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? NAN : s / static_cast<double>(v.size());
-}
-
 class Tradeoff {
  public:
   Tradeoff(const Case& c, fs::path out, const TradeoffOptions& o)
@@ -162,7 +155,8 @@ class Tradeoff {
     delta_ = std::min(phi_, deg(std::atan(case_.get_double("wall.friction"))));
 
     // 2. The base DLO (its time calibrates the DLO's cost model).
-    const Case dlo = base_dlo_case(case_, phi_, delta_);
+    // The case's nominal geometry (the comparison's DLO takes the DEM's).
+    const Case dlo = dlo_wall_case_for(case_, phi_, delta_);
     const StudyCase dlo_base = study_case(dlo, 1.0);
     sweep({dlo_base}, nullptr);
     const RunResult d = read_run(out_, dlo_base);
@@ -250,9 +244,9 @@ class Tradeoff {
       m.push_back(motion);
       s.push_back(steps - motion);
     }
-    dem_cost_.seconds = mean_of(t);
-    dem_cost_.motion_steps = std::max(1.0, mean_of(m));
-    dem_cost_.setup_steps = mean_of(s);
+    dem_cost_.seconds = mean_interval(t).mean;
+    dem_cost_.motion_steps = std::max(1.0, mean_interval(m).mean);
+    dem_cost_.setup_steps = mean_interval(s).mean;
     dem_cost_.n = static_cast<double>(wall.get_int("wall.height_particles"));
     dem_cost_.v = wall.get_double("wall.velocity");
     dem_cost_.dt = wall.get_double("dem.dt");
@@ -280,41 +274,38 @@ class Tradeoff {
   // Settings cheapest first, each whole (every seed) or not at all, while
   // the predicted work spread over the workers fits the time left.
   void plan() {
-    const int workers =
-        jobs_ > 0
-            ? jobs_
-            : std::max(1,
-                       static_cast<int>(std::thread::hardware_concurrency()));
-    double capacity =
-        (budget_ - elapsed() - kReserveSeconds) * workers * kParallelEfficiency;
+    double capacity = (budget_ - elapsed() - kReserveSeconds) *
+                      worker_count(jobs_) * kParallelEfficiency;
+    // Each setting's runs still to do (a run shared by several settings
+    // is counted for each until one of them is taken).
     struct Candidate {
-      double cost;
-      std::vector<StudyCase> runs;
+      double cost = 0;
+      std::vector<StudyCase> missing;
     };
     std::vector<Candidate> candidates;
     for (Knob& k : knobs_)
       for (Setting& s : k.settings) {
-        Candidate cand{0, {}};
-        for (StudyCase& sc : runs_of(s)) {
-          if (run_state(out_, sc) == RunState::kMissing)
+        const std::vector<StudyCase> runs = runs_of(s);
+        if (runs.empty()) continue;
+        s.predicted = runs[0].expected_cost;
+        Candidate cand;
+        for (const StudyCase& sc : runs)
+          if (run_state(out_, sc) == RunState::kMissing) {
             cand.cost += sc.expected_cost;
-          cand.runs.push_back(sc);
-        }
-        s.predicted = cand.runs.empty() ? NAN : cand.runs[0].expected_cost;
-        if (!cand.runs.empty()) candidates.push_back(std::move(cand));
+            cand.missing.push_back(sc);
+          }
+        candidates.push_back(std::move(cand));
       }
     std::stable_sort(
         candidates.begin(), candidates.end(),
         [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
     for (const Candidate& cand : candidates) {
       double cost = 0;
-      for (const StudyCase& sc : cand.runs)
-        if (!selected_.count(sc.hash) &&
-            run_state(out_, sc) == RunState::kMissing)
-          cost += sc.expected_cost;
+      for (const StudyCase& sc : cand.missing)
+        if (!selected_.count(sc.hash)) cost += sc.expected_cost;
       if (cost > capacity) continue;
       capacity -= cost;
-      for (const StudyCase& sc : cand.runs) selected_.emplace(sc.hash, sc);
+      for (const StudyCase& sc : cand.missing) selected_.emplace(sc.hash, sc);
     }
   }
 
@@ -413,7 +404,7 @@ class Tradeoff {
             o.K.push_back(j.at("K").get<double>());
           }
         }
-        o.seconds = mean_of(seconds);
+        o.seconds = mean_interval(seconds).mean;
         o.status = all_done          ? "done"
                    : any_failed      ? "failed"
                    : seconds.empty() ? "not run"

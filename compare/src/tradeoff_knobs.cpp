@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
-#include <numbers>
 
 #include "rampart/compare/output.hpp"
 #include "rampart/compare/study.hpp"
 
 namespace rampart::compare {
 namespace {
-
-double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 std::string number(double v) {
   char buf[32];
@@ -32,7 +29,6 @@ Setting make_setting(const Case& base, const std::string& model,
   s.model = model;
   s.knob = knob;
   s.value = value;
-  s.sets = sets;
   s.resolved = base;
   try {
     apply_overrides(s.resolved, sets);
@@ -106,16 +102,6 @@ Case base_wall_case(const Case& c) {
   w.set("output.snapshots", std::vector<double>{});
   w.validate();
   return w;
-}
-
-Case base_dlo_case(const Case& c, double phi_deg, double delta_deg) {
-  Case d = c;
-  d.set("scene.kind", std::string("dlo-wall"));
-  d.set("dlo.phi", phi_deg);
-  d.set("dlo.delta", std::min(delta_deg, phi_deg));
-  d.set("dlo.base_phi", deg(std::atan(c.get_double("particles.friction"))));
-  d.validate();
-  return d;
 }
 
 double wall_speed_for_inertial_number(const Case& wall, double I) {

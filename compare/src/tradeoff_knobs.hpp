@@ -12,15 +12,14 @@
 namespace rampart::compare {
 
 struct Setting {
-  std::string model;              // "dem" | "dlo" | "characteristics"
-  std::string knob;               // e.g. "dem.dt"
-  std::string value;              // its label, e.g. "1/30 s"
-  std::vector<std::string> sets;  // overrides on the model's base case
-  Case resolved;                  // the base case with them (when valid)
-  bool valid = true;              // false: the overrides break a rule, or n/a
-  bool base = false;              // the resolved case is the base case itself
-  std::string note;               // why invalid, not run, ...
-  double predicted = NAN;         // s per run, from the cost model
+  std::string model;       // "dem" | "dlo" | "characteristics"
+  std::string knob;        // e.g. "dem.dt"
+  std::string value;       // its label, e.g. "1/30 s"
+  Case resolved;           // the model's base case with the setting's overrides
+  bool valid = true;       // false: the overrides break a rule, or n/a
+  bool base = false;       // the resolved case is the base case itself
+  std::string note;        // why invalid, not run, ...
+  double predicted = NAN;  // s per run, from the cost model
   // The characteristics run in process: their outcome is kept here.
   std::string status;
   double measured_seconds = NAN;
@@ -37,9 +36,6 @@ struct Knob {
 // The case's DEM wall as the tradeoff runs it: scene.kind = "wall", no
 // snapshots (the tradeoff reads K alone, so it pays for K alone).
 Case base_wall_case(const Case& c);
-// The continuum DLO of the case's nominal wall geometry at (phi, delta),
-// base friction = the particles' friction (as the comparison's DLO).
-Case base_dlo_case(const Case& c, double phi_deg, double delta_deg);
 
 // The wall speed giving inertial number I on the nominal backfill
 // (H0 = wall.height_particles x d): I = (v / H0) d / sqrt(g H0 / 2).

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -62,11 +63,15 @@ TaskOutcome finish_child_task(const ChildTask& child, int status) {
   return o;
 }
 
+int worker_count(int jobs) {
+  if (jobs > 0) return jobs;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
 std::vector<TaskOutcome> run_in_processes(
     const std::vector<std::function<void()>>& tasks, int jobs,
     const TaskDone& on_done, const TaskGate& may_start) {
-  if (jobs <= 0) jobs = static_cast<int>(std::thread::hardware_concurrency());
-  if (jobs <= 0) jobs = 1;
+  jobs = worker_count(jobs);
   std::vector<TaskOutcome> out(tasks.size());
   std::map<pid_t, Running> running;
   std::size_t next = 0;

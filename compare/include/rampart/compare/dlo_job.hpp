@@ -16,6 +16,12 @@ namespace rampart::compare {
 dlo::WallOptions dlo_wall_options(const Case& c);
 dlo::DloOptions dlo_solver_options(const Case& c);
 
+// The continuum DLO (scene.kind "dlo-wall") of a wall case: the case's
+// wall, particles and dlo fields, with dlo.phi = phi, dlo.delta =
+// min(delta, phi) and the base's friction that of the particles (the
+// DEM's base carries the particles' friction). Validated.
+Case dlo_wall_case_for(const Case& c, double phi_deg, double delta_deg);
+
 // K = 2 P / (gamma H^2) with P the horizontal force on the wall (passive:
 // the force pushing the soil; active: the thrust holding it) and H the
 // retained height next to the wall.

@@ -37,6 +37,10 @@ using TaskGate = std::function<bool(std::size_t task)>;
 // The exit code of a task the gate kept from starting.
 inline constexpr int kNotStarted = -1;
 
+// The number of worker processes `jobs` asks for: itself when > 0,
+// otherwise the number of cores (at least 1).
+int worker_count(int jobs);
+
 // Runs every task (that `may_start` lets start, when given); returns one
 // outcome per task in order (kNotStarted for those it kept back; on_done
 // is not called for them). jobs <= 0: the number of cores. A task that
