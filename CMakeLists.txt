@@ -25,19 +25,11 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(GTest REQUIRED)
 
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/compare/src/version.hpp.in
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/rampart/version.hpp @ONLY)
-# The built-in default case is cases/compare.toml, embedded at configure
-# time (re-run when the file changes).
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cases/compare.toml RAMPART_DEFAULT_CASE)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${CMAKE_CURRENT_SOURCE_DIR}/cases/compare.toml)
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/compare/src/default_case.hpp.in
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/rampart/default_case.hpp @ONLY)
-
+add_subdirectory(base)
 add_subdirectory(packing)
 add_subdirectory(dem)
 add_subdirectory(dlo)
+add_subdirectory(theory)
 add_subdirectory(compare)
 add_subdirectory(bench)
 

@@ -1,50 +1,63 @@
+# The layer that ties the engines together, in rooms (sub-folders of
+# include/rampart/compare and src): core <- case, figures, biaxial <- jobs
+# <- pipeline <- study <- tradeoff <- cli. A room includes only rooms below
+# it; tests/architecture/check_rooms.cmake enforces the order (see
+# docs/architecture.md).
+
 # Debian's OpenMPI, for `rampart sweep --mpi`.
 find_package(MPI REQUIRED COMPONENTS CXX)
 
+# The built-in default case is cases/compare.toml, embedded at configure
+# time (re-run when the file changes).
+file(READ ${CMAKE_SOURCE_DIR}/cases/compare.toml RAMPART_DEFAULT_CASE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_SOURCE_DIR}/cases/compare.toml)
+configure_file(src/case/default_case.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/rampart/compare/case/default_case.hpp @ONLY)
+
 add_library(rampart_compare STATIC
-  src/case_file.cpp
-  src/case_schema.cpp
-  src/presets.cpp
-  src/output.cpp
-  src/pack_job.cpp
-  src/dlo_job.cpp
-  src/dem_wall_job.cpp
-  src/voronoi_backfill.cpp
-  src/scene_groups.cpp
-  src/dem_biaxial_job.cpp
-  src/small_strain_fit.cpp
-  src/biaxial_study.cpp
-  src/dlo_blocks_job.cpp
-  src/earth_pressure.cpp
-  src/characteristics.cpp
-  src/statistics.cpp
-  src/design_check.cpp
-  src/strength_source.cpp
-  src/cairo_render.cpp
-  src/plot.cpp
-  src/worker_pool.cpp
-  src/report.cpp
-  src/compare_job.cpp
-  src/run_scene.cpp
-  src/study.cpp
-  src/sweep.cpp
-  src/tradeoff.cpp
-  src/tradeoff_knobs.cpp
-  src/tradeoff_tables.cpp
-  src/sweep_mpi.cpp
-  src/study_report.cpp
-  src/friction_series.cpp
-  src/particle_map.cpp
-  src/map_frame.cpp
-  src/field_maps.cpp
+  src/biaxial/biaxial_study.cpp
+  src/biaxial/small_strain_fit.cpp
+  src/case/case_file.cpp
+  src/case/case_schema.cpp
+  src/case/presets.cpp
+  src/core/output.cpp
+  src/core/statistics.cpp
+  src/core/worker_pool.cpp
+  src/figures/cairo_render.cpp
+  src/figures/field_maps.cpp
+  src/figures/map_frame.cpp
+  src/figures/particle_map.cpp
+  src/figures/plot.cpp
+  src/figures/report.cpp
+  src/jobs/dem_biaxial_job.cpp
+  src/jobs/dem_wall_job.cpp
+  src/jobs/dlo_blocks_job.cpp
+  src/jobs/dlo_job.cpp
+  src/jobs/pack_job.cpp
+  src/jobs/scene_groups.cpp
+  src/jobs/strength_source.cpp
+  src/jobs/voronoi_backfill.cpp
+  src/pipeline/compare_job.cpp
+  src/pipeline/friction_series.cpp
+  src/pipeline/run_scene.cpp
+  src/study/study.cpp
+  src/study/study_report.cpp
+  src/study/sweep.cpp
+  src/study/sweep_mpi.cpp
+  src/tradeoff/tradeoff.cpp
+  src/tradeoff/tradeoff_knobs.cpp
+  src/tradeoff/tradeoff_tables.cpp
 )
 target_include_directories(rampart_compare
-  PUBLIC include ${CMAKE_BINARY_DIR}/generated
+  PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated
   PRIVATE src)
 target_link_libraries(rampart_compare
-  PUBLIC rampart_packing rampart_dem rampart_dlo nlohmann_json::nlohmann_json
+  PUBLIC rampart_base rampart_packing rampart_dem rampart_dlo rampart_theory
+         nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO MPI::MPI_CXX)
 
-add_executable(rampart cli/main.cpp)
+add_executable(rampart src/cli/main.cpp)
 target_link_libraries(rampart PRIVATE rampart_compare CLI11::CLI11)
+target_include_directories(rampart PRIVATE src)
 set_target_properties(rampart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -17,5 +17,5 @@ target_include_directories(rampart_packing
   PRIVATE src)
 # CGAL stays private: no public header includes it.
 target_link_libraries(rampart_packing
-  PUBLIC nlohmann_json::nlohmann_json
+  PUBLIC rampart_base nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL)

@@ -85,3 +85,17 @@ target_compile_definitions(test_extremes PRIVATE
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(test_extremes PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_extremes rampart)
+
+# The module map (docs/architecture.md): which module and which room of
+# compare/ may include which; and that the check rejects a broken map.
+add_test(NAME architecture.module_map
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_rooms.cmake)
+add_test(NAME architecture.module_map_check_detects_violations
+         COMMAND ${CMAKE_COMMAND}
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_rooms.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/module_map_fixtures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_rooms_detects.cmake)
+set_tests_properties(architecture.module_map
+                     architecture.module_map_check_detects_violations
+                     PROPERTIES LABELS architecture)

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "rampart/compare/biaxial_study.hpp"
-#include "rampart/compare/case_file.hpp"
-#include "rampart/compare/output.hpp"
+#include "rampart/compare/biaxial/biaxial_study.hpp"
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/output.hpp"
 
 namespace rampart::compare {
 namespace {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "rampart/compare/case_file.hpp"
-#include "rampart/compare/case_schema.hpp"
-#include "rampart/compare/output.hpp"
-#include "rampart/version.hpp"
+#include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/case/case_schema.hpp"
+#include "rampart/compare/core/output.hpp"
 
 namespace rampart::compare {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "rampart/compare/design_check.hpp"
-#include "rampart/compare/earth_pressure.hpp"
-#include "rampart/compare/statistics.hpp"
+#include "rampart/compare/core/statistics.hpp"
+#include "rampart/theory/design_check.hpp"
+#include "rampart/theory/earth_pressure.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -16,33 +16,34 @@ TEST(DesignCheck, FactoredFrictionAngleOfM2) {
   // atan(0.700208 / 1.25) = 29.256 deg.
   const double expected =
       std::atan(std::tan(35.0 * M_PI / 180.0) / 1.25) * 180.0 / M_PI;
-  EXPECT_NEAR(design_friction_deg(35.0, 1.25), expected, 1e-12);
-  EXPECT_NEAR(design_friction_deg(35.0, 1.25), 29.256, 5e-4);
-  EXPECT_DOUBLE_EQ(design_friction_deg(35.0, 1.0), 35.0);
+  EXPECT_NEAR(theory::design_friction_deg(35.0, 1.25), expected, 1e-12);
+  EXPECT_NEAR(theory::design_friction_deg(35.0, 1.25), 29.256, 5e-4);
+  EXPECT_DOUBLE_EQ(theory::design_friction_deg(35.0, 1.0), 35.0);
 }
 
 TEST(DesignCheck, CombinationsFactorStrengthAndPickTheGoverningOne) {
   // phi_k = 35, phi_cv = 30, precast wall (k = 2/3).
-  const auto rows = design_passive_coefficients(35.0, 30.0, 2.0 / 3.0);
+  const auto rows = theory::design_passive_coefficients(35.0, 30.0, 2.0 / 3.0);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].combination, "DA1-C1");
   EXPECT_DOUBLE_EQ(rows[0].phi_d, 35.0);
   EXPECT_NEAR(rows[0].delta_d, 20.0, 1e-12);  // 2/3 x 30
-  EXPECT_NEAR(rows[1].phi_d, design_friction_deg(35.0, 1.25), 1e-12);
-  EXPECT_NEAR(rows[1].delta_d, 2.0 / 3.0 * design_friction_deg(30.0, 1.25),
-              1e-12);
-  EXPECT_NEAR(rows[0].powrie, powrie(35.0, 20.0).Kp, 1e-12);
-  for (const DesignKp& d : rows) {
+  EXPECT_NEAR(rows[1].phi_d, theory::design_friction_deg(35.0, 1.25), 1e-12);
+  EXPECT_NEAR(rows[1].delta_d,
+              2.0 / 3.0 * theory::design_friction_deg(30.0, 1.25), 1e-12);
+  EXPECT_NEAR(rows[0].powrie, theory::powrie(35.0, 20.0).Kp, 1e-12);
+  for (const theory::DesignKp& d : rows) {
     EXPECT_LE(d.powrie, d.sokolovskii);  // lower bound below the slip lines
     EXPECT_LE(d.sokolovskii, d.coulomb);
   }
   // C1: K_p(35, 20) / 1.35 against C2: K_p(29.26, 16.53) / 1.0; for the
   // slip-line values 6.61 / 1.35 = 4.90 > 4.4, so C2 governs.
-  EXPECT_EQ(governing_combination(rows, "sokolovskii"), 1);
-  EXPECT_THROW(governing_combination(rows, "magic"), std::invalid_argument);
+  EXPECT_EQ(theory::governing_combination(rows, "sokolovskii"), 1);
+  EXPECT_THROW(theory::governing_combination(rows, "magic"),
+               std::invalid_argument);
   // Cast in situ: delta_d = phi_cv,d, capped at phi_d.
-  const auto cast = design_passive_coefficients(35.0, 30.0, 1.0);
-  EXPECT_NEAR(cast[1].delta_d, design_friction_deg(30.0, 1.25), 1e-12);
+  const auto cast = theory::design_passive_coefficients(35.0, 30.0, 1.0);
+  EXPECT_NEAR(cast[1].delta_d, theory::design_friction_deg(30.0, 1.25), 1e-12);
 }
 
 TEST(Statistics, StudentIntervalOfAKnownSample) {

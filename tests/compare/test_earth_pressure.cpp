@@ -6,49 +6,50 @@
 
 #include <cmath>
 
-#include "rampart/compare/case_file.hpp"
-#include "rampart/compare/characteristics.hpp"
-#include "rampart/compare/dem_wall_job.hpp"
-#include "rampart/compare/dlo_job.hpp"
-#include "rampart/compare/earth_pressure.hpp"
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/jobs/dem_wall_job.hpp"
+#include "rampart/compare/jobs/dlo_job.hpp"
 #include "rampart/dlo/dlo.hpp"
 #include "rampart/dlo/scenes.hpp"
+#include "rampart/theory/characteristics.hpp"
+#include "rampart/theory/earth_pressure.hpp"
 
 namespace rampart::compare {
 namespace {
 
 TEST(EarthPressure, ClosedFormsMatchHandComputedValues) {
   // phi = 30 deg: Rankine 3 and 1/3 exactly.
-  EXPECT_NEAR(rankine(30).Kp, 3.0, 1e-14);
-  EXPECT_NEAR(rankine(30).Ka, 1.0 / 3.0, 1e-14);
+  EXPECT_NEAR(theory::rankine(30).Kp, 3.0, 1e-14);
+  EXPECT_NEAR(theory::rankine(30).Ka, 1.0 / 3.0, 1e-14);
   // phi = 30, delta = 20 by hand (5 significant figures):
   // Coulomb: sqrt(sin 50 sin 30 / cos 20) = 0.63844, Kp = 0.75 / 0.36156^2
   // = 5.7372, Ka = 0.75 / 1.63844^2 = 0.27938.
-  EXPECT_NEAR(coulomb(30, 20).Kp / 5.7372, 1.0, 2e-5);
-  EXPECT_NEAR(coulomb(30, 20).Ka / 0.27938, 1.0, 2e-5);
+  EXPECT_NEAR(theory::coulomb(30, 20).Kp / 5.7372, 1.0, 2e-5);
+  EXPECT_NEAR(theory::coulomb(30, 20).Ka / 0.27938, 1.0, 2e-5);
   // Powrie: Delta = asin(sin 20 / sin 30) = 43.160 deg; Kp = (1 + 0.5 cos
   // 63.160) / 0.5 x exp(1.10235 tan 30) = 2.45152 x 1.88977 = 4.6328;
   // Ka = (1 - 0.5 cos 23.160) / 1.5 x exp(-0.40422 tan 30) = 0.28522.
-  EXPECT_NEAR(powrie(30, 20).Kp / 4.6328, 1.0, 2e-5);
-  EXPECT_NEAR(powrie(30, 20).Ka / 0.28522, 1.0, 2e-5);
+  EXPECT_NEAR(theory::powrie(30, 20).Kp / 4.6328, 1.0, 2e-5);
+  EXPECT_NEAR(theory::powrie(30, 20).Ka / 0.28522, 1.0, 2e-5);
   // A smooth wall: every form is Rankine.
   for (double phi : {10.0, 25.0, 45.0}) {
-    EXPECT_NEAR(coulomb(phi, 0).Kp, rankine(phi).Kp, 1e-12);
-    EXPECT_NEAR(powrie(phi, 0).Ka, rankine(phi).Ka, 1e-12);
+    EXPECT_NEAR(theory::coulomb(phi, 0).Kp, theory::rankine(phi).Kp, 1e-12);
+    EXPECT_NEAR(theory::powrie(phi, 0).Ka, theory::rankine(phi).Ka, 1e-12);
   }
   std::string why;
-  EXPECT_FALSE(valid_friction_angles(30, 31, &why));
+  EXPECT_FALSE(theory::valid_friction_angles(30, 31, &why));
   EXPECT_NE(why.find("delta"), std::string::npos);
-  EXPECT_FALSE(valid_friction_angles(90, 0, &why));
-  EXPECT_TRUE(valid_friction_angles(30, 30, &why));
+  EXPECT_FALSE(theory::valid_friction_angles(90, 0, &why));
+  EXPECT_TRUE(theory::valid_friction_angles(30, 30, &why));
 }
 
 TEST(Characteristics, SmoothWallIsRankine) {
   for (double phi : {1.0, 20.0, 30.0, 40.0, 50.0})
     for (bool passive : {true, false}) {
-      const CharacteristicsResult r = sokolovskii(phi, 0, passive);
+      const theory::CharacteristicsResult r =
+          theory::sokolovskii(phi, 0, passive);
       ASSERT_TRUE(r.ok) << r.message;
-      const EarthPressure k = rankine(phi);
+      const theory::EarthPressure k = theory::rankine(phi);
       EXPECT_NEAR(r.K / (passive ? k.Kp : k.Ka), 1.0, 1e-6) << phi;
     }
 }
@@ -61,28 +62,32 @@ TEST(Characteristics, RoughWallLiesBetweenTheBoundsAndConverges) {
     double previous = 0.0;
     for (double ratio : {0.0, 0.25, 0.5, 2.0 / 3.0, 0.85, 1.0}) {
       const double delta = ratio * phi;
-      const CharacteristicsResult p = sokolovskii(phi, delta, true);
-      const CharacteristicsResult a = sokolovskii(phi, delta, false);
+      const theory::CharacteristicsResult p =
+          theory::sokolovskii(phi, delta, true);
+      const theory::CharacteristicsResult a =
+          theory::sokolovskii(phi, delta, false);
       ASSERT_TRUE(p.ok && a.ok) << p.message << a.message;
-      EXPECT_GE(p.K, powrie(phi, delta).Kp * (1 - 1e-9)) << phi << " " << delta;
-      EXPECT_LE(a.K, powrie(phi, delta).Ka * (1 + 1e-9)) << phi << " " << delta;
-      EXPECT_LE(p.K, coulomb(phi, delta).Kp * (1 + 1e-9));
+      EXPECT_GE(p.K, theory::powrie(phi, delta).Kp * (1 - 1e-9))
+          << phi << " " << delta;
+      EXPECT_LE(a.K, theory::powrie(phi, delta).Ka * (1 + 1e-9))
+          << phi << " " << delta;
+      EXPECT_LE(p.K, theory::coulomb(phi, delta).Kp * (1 + 1e-9));
       EXPECT_GE(p.K, previous);
       previous = p.K;
     }
   }
   // Refinement: the change from doubling the net shrinks, and is below
   // 1e-4 at the default net for delta <= 2/3 phi.
-  const auto c1 = characteristics_convergence(30, 20, true, {100, 50});
-  const auto c2 = characteristics_convergence(30, 20, true, {200, 100});
+  const auto c1 = theory::characteristics_convergence(30, 20, true, {100, 50});
+  const auto c2 = theory::characteristics_convergence(30, 20, true, {200, 100});
   EXPECT_LT(c2.relative_change, c1.relative_change);
   EXPECT_LT(c2.relative_change, 1e-4);
-  const auto ca = characteristics_convergence(30, 20, false);
+  const auto ca = theory::characteristics_convergence(30, 20, false);
   EXPECT_LT(ca.relative_change, 1e-4);
   // delta = phi: the wall is itself a characteristic and convergence is
   // slower, still monotone.
-  const auto c3 = characteristics_convergence(30, 30, true, {100, 50});
-  const auto c4 = characteristics_convergence(30, 30, true, {200, 100});
+  const auto c3 = theory::characteristics_convergence(30, 30, true, {100, 50});
+  const auto c4 = theory::characteristics_convergence(30, 30, true, {200, 100});
   EXPECT_LT(c4.relative_change, c3.relative_change);
   EXPECT_LT(c4.relative_change, 1e-3);
 }
@@ -101,16 +106,17 @@ TEST(Characteristics, LiesBelowTheDloUpperBound) {
   const dlo::DloResult r = dlo::solve_dlo(dlo::wall_problem(w), o);
   ASSERT_EQ(r.termination, dlo::LpTermination::kOptimal) << r.message;
   const double K_dlo = 2.0 * r.block_force / (w.soil.unit_weight * 1.0);
-  const CharacteristicsResult m = sokolovskii(30, 20, true);
+  const theory::CharacteristicsResult m = theory::sokolovskii(30, 20, true);
   ASSERT_TRUE(m.ok);
   EXPECT_GE(K_dlo, m.K);
   EXPECT_LT(K_dlo / m.K, 1.03);  // 300 nodes are within a few per cent
 }
 
 TEST(Characteristics, InvalidInputIsRefused) {
-  EXPECT_FALSE(sokolovskii(30, 35, true).ok);
-  EXPECT_FALSE(sokolovskii(0, 0, true).ok);
-  const CharacteristicsResult r = sokolovskii(30, 10, true, {1, 10});
+  EXPECT_FALSE(theory::sokolovskii(30, 35, true).ok);
+  EXPECT_FALSE(theory::sokolovskii(0, 0, true).ok);
+  const theory::CharacteristicsResult r =
+      theory::sokolovskii(30, 10, true, {1, 10});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find("surface_points"), std::string::npos);
 }
@@ -125,24 +131,25 @@ TEST(EarthPressure, CoulombCriticalPlaneGivesCoulombsK) {
       const double delta = f * phi, p = phi * M_PI / 180.0,
                    td = std::tan(delta * M_PI / 180.0);
       const double tp =
-          coulomb_critical_plane_deg(phi, delta, true) * M_PI / 180.0;
+          theory::coulomb_critical_plane_deg(phi, delta, true) * M_PI / 180.0;
       const double kp =
           std::tan(tp + p) / std::tan(tp) / (1 - td * std::tan(tp + p));
-      EXPECT_NEAR(kp / coulomb(phi, delta).Kp, 1.0, 1e-9)
+      EXPECT_NEAR(kp / theory::coulomb(phi, delta).Kp, 1.0, 1e-9)
           << phi << " " << delta;
       const double ta =
-          coulomb_critical_plane_deg(phi, delta, false) * M_PI / 180.0;
+          theory::coulomb_critical_plane_deg(phi, delta, false) * M_PI / 180.0;
       const double ka =
           std::tan(ta - p) / std::tan(ta) / (1 + td * std::tan(ta - p));
-      EXPECT_NEAR(ka / coulomb(phi, delta).Ka, 1.0, 1e-9)
+      EXPECT_NEAR(ka / theory::coulomb(phi, delta).Ka, 1.0, 1e-9)
           << phi << " " << delta;
       if (f == 0.0) {
-        EXPECT_NEAR(coulomb_critical_plane_deg(phi, 0, true), 45 - phi / 2,
-                    1e-6);
-        EXPECT_NEAR(coulomb_critical_plane_deg(phi, 0, false), 45 + phi / 2,
-                    1e-6);
+        EXPECT_NEAR(theory::coulomb_critical_plane_deg(phi, 0, true),
+                    45 - phi / 2, 1e-6);
+        EXPECT_NEAR(theory::coulomb_critical_plane_deg(phi, 0, false),
+                    45 + phi / 2, 1e-6);
       } else {
-        EXPECT_LT(coulomb_critical_plane_deg(phi, delta, true), 45 - phi / 2);
+        EXPECT_LT(theory::coulomb_critical_plane_deg(phi, delta, true),
+                  45 - phi / 2);
       }
     }
 }

@@ -7,7 +7,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "rampart/compare/field_maps.hpp"
+#include "rampart/compare/figures/field_maps.hpp"
 
 using namespace rampart::compare;
 using nlohmann::json;

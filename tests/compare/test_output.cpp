@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "rampart/compare/output.hpp"
-#include "rampart/version.hpp"
+#include "rampart/base/version.hpp"
+#include "rampart/compare/core/output.hpp"
 
 namespace rampart::compare {
 namespace {

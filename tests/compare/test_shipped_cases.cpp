@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <string>
 
-#include "rampart/compare/case_file.hpp"
-#include "rampart/compare/dem_biaxial_job.hpp"
-#include "rampart/compare/dem_wall_job.hpp"
-#include "rampart/compare/dlo_blocks_job.hpp"
-#include "rampart/compare/voronoi_backfill.hpp"
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/jobs/dem_biaxial_job.hpp"
+#include "rampart/compare/jobs/dem_wall_job.hpp"
+#include "rampart/compare/jobs/dlo_blocks_job.hpp"
+#include "rampart/compare/jobs/voronoi_backfill.hpp"
 
 namespace rampart::compare {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "rampart/compare/small_strain_fit.hpp"
+#include "rampart/compare/biaxial/small_strain_fit.hpp"
 
 namespace rampart::compare {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "rampart/compare/case_file.hpp"
-#include "rampart/compare/strength_source.hpp"
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/jobs/strength_source.hpp"
 
 namespace rampart::compare {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "rampart/compare/study.hpp"
+#include "rampart/compare/study/study.hpp"
 
 using namespace rampart::compare;
 namespace fs = std::filesystem;

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "rampart/compare/output.hpp"
-#include "rampart/compare/worker_pool.hpp"
+#include "rampart/compare/core/output.hpp"
+#include "rampart/compare/core/worker_pool.hpp"
 
 namespace rampart::compare {
 namespace {

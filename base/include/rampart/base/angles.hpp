@@ -1,0 +1,12 @@
+// Degrees and radians: the case files and the reports speak degrees, the
+// formulas radians. Private to compare/.
+#pragma once
+
+#include <numbers>
+
+namespace rampart {
+
+inline double deg(double radians) { return radians * 180.0 / std::numbers::pi; }
+inline double rad(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+}  // namespace rampart

@@ -1,0 +1,22 @@
+// The `biaxial` scene: the DEM biaxial test from a case file, written as
+// series.csv, summary.json and case.resolved.toml.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/dem/biaxial_scene.hpp"
+
+namespace rampart::compare {
+
+// The scene's options from the case (scene, biaxial, particles,
+// packing.skin, dem, output.interval); throws InputError naming the key.
+dem::BiaxialSceneOptions dem_biaxial_options(const Case& c);
+
+// Runs the scene and writes its outputs; throws InputError for options the
+// scene rejects and SolveError (exit 3) for a blow-up or a step limit.
+nlohmann::json run_dem_biaxial_job(const Case& c,
+                                   const std::filesystem::path& dir);
+
+}  // namespace rampart::compare

@@ -1,0 +1,41 @@
+// The `dlo-wall` scene and the DLO footing check: problem from the
+// inputs, DLO solve, summary.json, mechanism.json, mechanism.svg.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/dlo/dlo.hpp"
+#include "rampart/dlo/scenes.hpp"
+
+namespace rampart::compare {
+
+// Wall geometry, soil and solver settings of a case (dlo.* and wall.*);
+// throws InputError naming the key for a value no wall can have.
+dlo::WallOptions dlo_wall_options(const Case& c);
+dlo::DloOptions dlo_solver_options(const Case& c);
+
+// The continuum DLO (scene.kind "dlo-wall") of a wall case: the case's
+// wall, particles and dlo fields, with dlo.phi = phi, dlo.delta =
+// min(delta, phi) and the base's friction that of the particles (the
+// DEM's base carries the particles' friction). Validated.
+Case dlo_wall_case_for(const Case& c, double phi_deg, double delta_deg);
+
+// K = 2 P / (gamma H^2) with P the horizontal force on the wall (passive:
+// the force pushing the soil; active: the thrust holding it) and H the
+// retained height next to the wall.
+double earth_pressure_coefficient(const dlo::WallOptions& wall,
+                                  double wall_force);
+
+// Solves and writes every output; throws SolveError (exit 3) when the LP
+// has no optimum (infeasible, unbounded, numerical failure).
+nlohmann::json run_dlo_wall_job(const Case& c,
+                                const std::filesystem::path& dir);
+
+// Strip footing on the surface: N_c = q_f / c from the collapse load.
+nlohmann::json run_dlo_footing_job(const dlo::FootingOptions& footing,
+                                   const dlo::DloOptions& options,
+                                   const std::filesystem::path& dir);
+
+}  // namespace rampart::compare

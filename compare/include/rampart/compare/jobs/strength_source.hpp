@@ -1,0 +1,36 @@
+// The backfill's continuum strength from a biaxial test on the same
+// particles (compare.phi_source = "biaxial"): the biaxial case a wall case
+// implies, a content hash of what that test depends on, and a cache so the
+// test runs once per distinct backfill.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "rampart/compare/case/case_file.hpp"
+
+namespace rampart::compare {
+
+// The case with scene.kind = "biaxial": its particles, packing, dem,
+// scene.seed and biaxial sections are the wall's, so the sample is made
+// of the very particles the wall test deposits.
+Case biaxial_case_for(const Case& c);
+
+// 16 hex digits (FNV-1a, 64 bit) of the canonical JSON of the sections a
+// biaxial run reads (scene.seed, particles, packing, dem, biaxial,
+// output.interval): wall cases that differ only in wall, dlo or compare
+// settings share one biaxial run.
+std::string biaxial_content_hash(const Case& c);
+
+// summary.json of the biaxial run for `c` (as biaxial_case_for), from
+// CACHE/<hash>/ when a finished run with the same hash is there, otherwise
+// run now into that folder. `reused` tells which happened.
+nlohmann::json cached_biaxial_summary(const Case& c,
+                                      const std::filesystem::path& cache,
+                                      bool* reused = nullptr);
+
+// True when CACHE holds a finished biaxial run for `c` (nothing is run).
+bool has_cached_biaxial(const Case& c, const std::filesystem::path& cache);
+
+}  // namespace rampart::compare

@@ -1,0 +1,24 @@
+// A study under MPI (`mpirun -n K rampart sweep STUDY --mpi --out DIR`,
+// Debian's OpenMPI): rank 0 hands out the pending runs one at a time,
+// longest first, to whichever rank asks, and runs cases itself between
+// messages; every rank runs each case in a forked child process (the run
+// never touches MPI). A run whose child dies by a signal is handed out
+// again (once); a run that fails is recorded like a local one. Rank 0
+// alone writes run.json records and, at the end, the study table.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "rampart/compare/study/study.hpp"
+
+namespace rampart::compare {
+
+// Initialises and finalises MPI itself. Returns on every rank; rank 0's
+// result is the sweep summary ({"cases", "ran", "done", "failed",
+// "ranks"}), the other ranks' {"rank": r, "ran": n}.
+nlohmann::json run_sweep_mpi(const Study& study,
+                             const std::filesystem::path& out,
+                             bool retry_failed);
+
+}  // namespace rampart::compare

@@ -1,0 +1,369 @@
+#include "rampart/compare/case/case_schema.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/output.hpp"
+
+namespace rampart::compare {
+namespace {
+
+// Rule builders, so each schema row stays one readable line.
+Bound closed(double v) { return {v, true}; }
+Bound open(double v) { return {v, false}; }
+Rule any() { return {}; }
+Rule range(Bound lo, Bound hi) { return {lo, hi, {}}; }
+Rule in(double lo, double hi) { return range(closed(lo), closed(hi)); }
+Rule above(double lo) { return {open(lo), std::nullopt, {}}; }
+Rule below(double hi) { return {std::nullopt, open(hi), {}}; }
+Rule at_least(double lo) { return {closed(lo), std::nullopt, {}}; }
+Rule one_of(std::initializer_list<std::string_view> choices) {
+  return {std::nullopt, std::nullopt, choices};
+}
+
+// Field builders: the C++ type of the default fixes the field's type, so an
+// int literal can never turn a double field into an int one by accident.
+FieldSpec boolean(std::string_view key, bool def, std::string_view doc) {
+  return {key, def, any(), doc};
+}
+FieldSpec integer(std::string_view key, std::int64_t def, Rule rule,
+                  std::string_view doc) {
+  return {key, def, std::move(rule), doc};
+}
+FieldSpec real(std::string_view key, double def, Rule rule,
+               std::string_view doc) {
+  return {key, def, std::move(rule), doc};
+}
+FieldSpec text(std::string_view key, std::string def, Rule rule,
+               std::string_view doc) {
+  return {key, std::move(def), std::move(rule), doc};
+}
+FieldSpec reals(std::string_view key, std::vector<double> def, Rule rule,
+                std::string_view doc) {
+  return {key, std::move(def), std::move(rule), doc};
+}
+
+// clang-format off
+std::vector<FieldSpec> build_schema() {
+  return {
+    text("scene.kind", "wall", one_of({"wall", "biaxial", "pack", "dlo-wall", "dlo-blocks", "compare"}), "which scene the case runs"),
+    integer("scene.seed", 1, at_least(0), "every random choice derives from it"),
+
+    text("particles.shape", "dodecagon", one_of({"disc", "dodecagon", "hexagon", "ngon", "voronoi"}), "particle shape"),
+    real("particles.size", 1.0, above(0), "m; bounding-circle diameter (voronoi: equivalent diameter)"),
+    real("particles.size_max", 1.0, above(0), "m; > size makes a uniform size range (polysized)"),
+    real("particles.aspect_ratio", 1.0, at_least(1), "-; elongation (length / width), 1 = isotropic"),
+    integer("particles.vertices", 12, in(3, 64), "-; vertex count for ngon / dodecagon"),
+    real("particles.density", 2660.0, above(0), "kg/m3"),
+    real("particles.friction", 0.4663, in(0, 1), "-; inter-particle friction coefficient during testing"),
+
+    text("packing.method", "deposition", one_of({"deposition", "in_situ"}), "how a voronoi / in-situ backfill is placed"),
+    text("packing.seeds", "halton", one_of({"uniform", "halton", "grid", "rotated-grid"}), "seed point generator"),
+    real("packing.chamfer", 0.0, range(closed(0), open(0.5)), "-; corner cut as a fraction of each edge"),
+    real("packing.skin", 0.001, at_least(0), "m; inset of each cell (gap between neighbours)"),
+    real("packing.min_edge", 0.0, at_least(0), "m; tessellation edges shorter than this collapse (0.003 keeps Box2D's 0.0025 m weld away)"),
+    real("packing.width", 20.0, above(0), "m; tessellation domain width (pack scene)"),
+    real("packing.height", 20.0, above(0), "m; tessellation domain height (pack scene)"),
+    integer("packing.count", 400, at_least(1), "-; number of seeds / cells"),
+    real("packing.angle", 60.0, in(-180, 180), "deg; rotation of the rotated-grid seeds"),
+    real("packing.jitter", 1.0, in(0, 1), "-; fraction of a grid block a grid seed may wander"),
+    text("packing.imc.target", "none", one_of({"none", "area", "circularity"}), "descriptor the IMC fits to a normal distribution"),
+    real("packing.imc.mean", 0.0, at_least(0), "target mean (area: m2; circularity: -)"),
+    real("packing.imc.sd", 0.0, at_least(0), "target standard deviation, units of the mean"),
+    integer("packing.imc.bins", 20, in(2, 1000), "-; histogram bins of the discrepancy measure"),
+    integer("packing.imc.max_attempts", 20000, at_least(0), "-; total seed-move attempts"),
+    integer("packing.imc.tries_per_seed", 10, at_least(1), "-; move attempts per seed before the next one"),
+    real("packing.imc.tolerance", 0.0, at_least(0), "-; stop once the discrepancy drops to it"),
+
+    text("dem.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets dt and the iterations the case leaves out (fast 1/30 s, 4, 2; balanced 1/60 s, 8, 3; accurate 1/120 s, 16, 6)"),
+    real("dem.dt", 0.0166667, above(0), "s; time step"),
+    integer("dem.velocity_iterations", 8, at_least(1), "-; Box2D velocity iterations per step"),
+    integer("dem.position_iterations", 3, at_least(0), "-; Box2D position iterations per step"),
+    real("dem.gravity", 0.1, above(0), "m/s2; deposition gravity"),
+    real("dem.deposition_friction", 0.1, in(0, 1), "-; inter-particle friction while depositing"),
+
+    text("wall.mode", "passive", one_of({"passive", "active"}), "wall moves into (passive) or away from (active) the backfill"),
+    text("wall.condition", "B", one_of({"A", "B"}), "wall boundary condition"),
+    integer("wall.height_particles", 20, at_least(1), "-; backfill height in particle sizes"),
+    text("wall.width_from", "ratio", one_of({"ratio", "mechanism"}), "ratio: W = width_ratio x H; mechanism: W = the Coulomb wedge's reach at mechanism_phi (with the wall contacts' friction) + width_margin"),
+    real("wall.mechanism_phi", 35.0, range(open(0), open(90)), "deg; the friction angle the backfill is expected to mobilise (width_from = mechanism)"),
+    real("wall.width_margin", 5.0, in(0, 1000), "particle sizes beyond the wedge's reach (width_from = mechanism)"),
+    real("wall.width_ratio", 4.0, above(0), "-; backfill width / height"),
+    real("wall.friction", 0.0, in(0, 1), "-; wall's local friction coefficient tan(delta_w)"),
+    real("wall.velocity", 0.006, above(0), "m/s; wall speed"),
+    real("wall.travel", 0.25, range(open(0), closed(1)), "-; wall travel as a fraction of the backfill width"),
+    text("wall.stop", "travel", one_of({"travel", "settled"}), "travel: the wall moves the whole travel; settled: it stops once K has settled (three windows after the peak agree within settle_tolerance; travel is the cap)"),
+    real("wall.settle_window", 0.05, range(open(0), closed(1)), "d/H; width of each of the three windows of the settle rule"),
+    real("wall.settle_tolerance", 0.1, range(open(0), closed(1)), "-; the three windows' mean K may differ by this fraction of their mean"),
+
+    integer("biaxial.width_particles", 40, at_least(1), "-; specimen width in particle sizes (scaling ratio)"),
+    real("biaxial.confining_pressure", 1000.0, above(0), "Pa"),
+    real("biaxial.platen_velocity", 0.005, above(0), "m/s"),
+    real("biaxial.axial_strain_limit", 0.15, range(open(0), open(1)), "-; test stops at this axial strain"),
+    text("biaxial.protocol", "strength", one_of({"strength", "small-strain"}), "strength: shear to axial_strain_limit; small-strain: to deviatoric_strain_limit and report G0"),
+    real("biaxial.deviatoric_strain_limit", 2e-5, range(open(0), closed(0.1)), "-; small-strain stop, (e1 - e3) / 2 (0.002 %)"),
+    real("biaxial.platen_friction", 0.4663, in(0, 2), "-; friction of both platens"),
+    real("biaxial.rays_per_particle", 3.0, in(0.5, 20), "-; membrane rays per particle size of height"),
+    real("biaxial.servo_gain", 1.0, range(open(0), closed(100)), "-; platen speed / cap per relative stress error"),
+    integer("biaxial.servo_window", 30, in(1, 100000), "steps; the servo acts on the platen stress averaged over them"),
+    real("biaxial.confinement_tolerance", 0.01, range(open(0), closed(0.5)), "-; relative; confinement ends once the stress holds within it"),
+
+    text("dlo.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets nodes and adaptive where the case leaves them out (fast 500, balanced 2000, accurate 8000 nodes; adaptive)"),
+    integer("dlo.nodes", 2000, at_least(4), "-; target number of nodes"),
+    text("dlo.solver", "ipm", one_of({"ipm", "glpk", "ipopt"}), "LP solver"),
+    boolean("dlo.adaptive", true, "add candidate lines and re-solve"),
+    real("dlo.tolerance", 1e-9, range(open(0), open(1e-3)), "-; relative LP tolerance and pricing threshold of the adaptive rounds"),
+    real("dlo.time_limit", 0.0, at_least(0), "s; wall-clock limit of each LP solve, 0: none (a run past it fails, exit 3)"),
+    real("dlo.phi", 30.0, range(open(0), open(90)), "deg; soil friction angle of the continuum"),
+    real("dlo.cohesion", 0.0, at_least(0), "Pa; soil cohesion"),
+    real("dlo.gamma", 18000.0, above(0), "N/m3; soil unit weight (K does not depend on it)"),
+    real("dlo.delta", 0.0, range(closed(0), open(90)), "deg; wall interface friction angle, <= phi"),
+    real("dlo.base_phi", -1.0, below(90), "deg; base interface friction, < 0: phi"),
+    real("dlo.height", 0.0, at_least(0), "m; retained height, 0: wall.height_particles x particles.size"),
+    real("dlo.width", 0.0, at_least(0), "m; backfill width, 0: from dlo.width_from"),
+    text("dlo.width_from", "ratio", one_of({"ratio", "mechanism"}), "with dlo.width = 0: ratio: wall.width_ratio x height; mechanism: the reach of Coulomb's critical plane at dlo.phi and dlo.delta, plus width_margin (nodes only where a mechanism can go)"),
+    real("dlo.width_margin", 0.25, in(0, 10), "-; fraction of the Coulomb wedge's reach added beyond it (width_from = mechanism)"),
+    real("dlo.raise", 0.0, at_least(0), "m; condition B wall base above the base, 0: 5 x particles.size"),
+    real("dlo.surcharge", 0.0, at_least(0), "Pa; uniform load on the backfill surface"),
+
+    text("blocks.packing", "", any(), "path of a packing.json (cells and contacts); empty: the case's own in-situ wall packing"),
+    real("blocks.cohesion", 0.0, at_least(0), "Pa; cohesion of the block interfaces"),
+    real("blocks.base_friction", -1.0, below(10), "-; friction coefficient of the base and the condition B edge, < 0: particles.friction"),
+    real("blocks.surcharge", 0.0, at_least(0), "Pa; load on the blocks' top edges"),
+
+    text("compare.phi_source", "biaxial", one_of({"biaxial", "value"}), "where the friction angle for theory comes from"),
+    real("compare.phi", 30.0, range(open(0), open(90)), "deg; used when phi_source = \"value\""),
+    integer("compare.seeds", 1, at_least(1), "-; independent DEM backfills"),
+    reals("compare.wall_frictions", {}, in(0, 1), "-; further tan(delta_w) of the K - tan(delta) series (DEM seeds and DLO at phi_crit each); wall.friction is always in it"),
+    text("compare.conditions", "wall", one_of({"wall", "both"}), "wall: the series in wall.condition only; both: in conditions A and B"),
+
+    real("output.interval", 0.001, above(0), "d/H (wall) or axial strain (biaxial) between series rows"),
+    reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H (wall) or axial strain (biaxial) of each snapshot"),
+    real("output.void_ratio_cell", 2.0, in(0.25, 100), "particle sizes; side of the local void-ratio grid cells of a wall snapshot"),
+  };
+}
+
+std::vector<CrossFieldRule> build_cross_rules() {
+  return {
+    {"particles.size_max", "must be >= particles.size", [](const Case& c) {
+       return c.get_double("particles.size_max") >= c.get_double("particles.size"); }},
+    {"particles.vertices", "must be 12 when particles.shape = \"dodecagon\"", [](const Case& c) {
+       return c.get_string("particles.shape") != "dodecagon" || c.get_int("particles.vertices") == 12; }},
+    {"dlo.delta", "must not exceed dlo.phi", [](const Case& c) {
+       return c.get_double("dlo.delta") <= c.get_double("dlo.phi"); }},
+    {"packing.imc.sd", "must be > 0 when packing.imc.target is not \"none\"", [](const Case& c) {
+       return c.get_string("packing.imc.target") == "none" || c.get_double("packing.imc.sd") > 0; }},
+    {"packing.imc.mean", "must be > 0 when packing.imc.target is not \"none\"", [](const Case& c) {
+       return c.get_string("packing.imc.target") == "none" || c.get_double("packing.imc.mean") > 0; }},
+    {"packing.imc.mean", "must be <= 1 when packing.imc.target = \"circularity\"", [](const Case& c) {
+       return c.get_string("packing.imc.target") != "circularity" || c.get_double("packing.imc.mean") <= 1; }},
+  };
+}
+// clang-format on
+
+std::string describe_bound(const char* closed_op, const char* open_op,
+                           const Bound& b) {
+  return std::string(b.closed ? closed_op : open_op) + " " +
+         format_number(b.value);
+}
+
+std::string toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x",
+                        static_cast<unsigned>(static_cast<unsigned char>(c)));
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string toml_float(double v) {
+  std::string s = format_number(v);
+  // "1" would read back as an integer; keep floats floats.
+  if (s.find_first_not_of("-0123456789") == std::string::npos) s += ".0";
+  return s;
+}
+
+}  // namespace
+
+std::string_view expected_text(FieldType type) {
+  switch (type) {
+    case FieldType::kBool:
+      return "a boolean";
+    case FieldType::kInt:
+      return "an integer";
+    case FieldType::kDouble:
+      return "a number";
+    case FieldType::kString:
+      return "a string";
+    case FieldType::kDoubles:
+      return "a list of numbers";
+  }
+  return "a value";
+}
+
+std::string Rule::describe() const {
+  if (!choices.empty()) {
+    std::string s = "must be one of ";
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      s += (i > 0 ? " | " : "");
+      s += choices[i];
+    }
+    return s;
+  }
+  if (lower && upper) {
+    return "must be in " + std::string(lower->closed ? "[" : "(") +
+           format_number(lower->value) + ", " + format_number(upper->value) +
+           (upper->closed ? "]" : ")");
+  }
+  if (lower) return "must be " + describe_bound(">=", ">", *lower);
+  if (upper) return "must be " + describe_bound("<=", "<", *upper);
+  return {};
+}
+
+bool Rule::admits(double v) const {
+  if (lower && (lower->closed ? v < lower->value : v <= lower->value)) {
+    return false;
+  }
+  if (upper && (upper->closed ? v > upper->value : v >= upper->value)) {
+    return false;
+  }
+  return true;
+}
+
+bool Rule::admits(std::string_view v) const {
+  return choices.empty() ||
+         std::find(choices.begin(), choices.end(), v) != choices.end();
+}
+
+std::span<const FieldSpec> case_schema() {
+  static const std::vector<FieldSpec> schema = build_schema();
+  return schema;
+}
+
+std::optional<std::size_t> field_index(std::string_view key) {
+  static const auto index = [] {
+    std::unordered_map<std::string_view, std::size_t> map;
+    const auto schema = case_schema();
+    for (std::size_t i = 0; i < schema.size(); ++i) map[schema[i].key] = i;
+    return map;
+  }();
+  const auto it = index.find(key);
+  if (it == index.end()) return std::nullopt;
+  return it->second;
+}
+
+const FieldSpec* find_field(std::string_view key) {
+  const auto i = field_index(key);
+  return i ? &case_schema()[*i] : nullptr;
+}
+
+bool is_schema_table(std::string_view key) {
+  if (key.empty()) return false;
+  for (const FieldSpec& f : case_schema()) {
+    if (f.key.size() > key.size() && f.key.starts_with(key) &&
+        f.key[key.size()] == '.') {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::optional<std::string> check_field(const FieldSpec& field,
+                                       const FieldValue& value) {
+  const std::string head = std::string(field.key) + " = ";
+  // `shown` is the value as the message prints it: an int field's value
+  // must not appear as a float.
+  const auto check_number =
+      [&](double v, const std::string& where,
+          const std::string& shown) -> std::optional<std::string> {
+    if (!std::isfinite(v)) return where + shown + ": must be finite";
+    if (!field.rule.admits(v)) {
+      return where + shown + ": " + field.rule.describe();
+    }
+    return std::nullopt;
+  };
+  switch (field.type()) {
+    case FieldType::kBool:
+      return std::nullopt;
+    case FieldType::kInt: {
+      const std::int64_t i = std::get<std::int64_t>(value);
+      return check_number(static_cast<double>(i), head, std::to_string(i));
+    }
+    case FieldType::kDouble: {
+      const double d = std::get<double>(value);
+      return check_number(d, head, toml_float(d));
+    }
+    case FieldType::kString: {
+      const std::string& s = std::get<std::string>(value);
+      if (field.rule.admits(s)) return std::nullopt;
+      return head + toml_string(s) + ": " + field.rule.describe();
+    }
+    case FieldType::kDoubles: {
+      const auto& list = std::get<std::vector<double>>(value);
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        auto why = check_number(
+            list[i], std::string(field.key) + "[" + std::to_string(i) + "] = ",
+            toml_float(list[i]));
+        if (why) return why;
+      }
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+std::span<const CrossFieldRule> cross_field_rules() {
+  static const std::vector<CrossFieldRule> rules = build_cross_rules();
+  return rules;
+}
+
+std::string to_toml_literal(const FieldValue& value) {
+  struct Visitor {
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(double d) const { return toml_float(d); }
+    std::string operator()(const std::string& s) const {
+      return toml_string(s);
+    }
+    std::string operator()(const std::vector<double>& list) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        s += (i > 0 ? ", " : "") + toml_float(list[i]);
+      }
+      return s + "]";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+}  // namespace rampart::compare

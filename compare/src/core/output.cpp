@@ -1,0 +1,291 @@
+#include "rampart/compare/core/output.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+#include <utility>
+
+#include "rampart/base/version.hpp"
+
+namespace rampart::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string errno_text(int err) { return std::generic_category().message(err); }
+
+// Closes the descriptor and removes the temporary file unless released, so
+// every early exit of write_file_atomic cleans up after itself.
+class TempFile {
+ public:
+  TempFile(fs::path path, int fd) : path_(std::move(path)), fd_(fd) {}
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!released_) ::unlink(path_.c_str());
+  }
+  int fd() const { return fd_; }
+  const fs::path& path() const { return path_; }
+  // Returns close()'s errno, or 0.
+  int close() {
+    const int rc = ::close(std::exchange(fd_, -1));
+    return rc == 0 ? 0 : errno;
+  }
+  void release() { released_ = true; }
+
+ private:
+  fs::path path_;
+  int fd_;
+  bool released_ = false;
+};
+
+// Unique per process and call, so concurrent writers of the same target
+// (threads or processes) never share a temporary file. O_EXCL guards the
+// rest; the leading dot keeps it out of casual listings.
+TempFile create_temp_beside(const fs::path& target) {
+  static std::atomic<unsigned> counter{0};
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : ".";
+  for (int attempt = 0;; ++attempt) {
+    // Appending, not "." + name: GCC 12 warns falsely on that (PR 105651).
+    std::string name = ".";
+    name += target.filename().string();
+    name +=
+        ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    const fs::path tmp = dir / name;
+    // 0666 so the umask decides the final permissions, as for any file.
+    const int fd =
+        ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return TempFile(tmp, fd);
+    if (errno != EEXIST || attempt > 100) {
+      throw OutputError("cannot write '" + target.string() +
+                        "': creating a temporary file in '" + dir.string() +
+                        "' failed: " + errno_text(errno));
+    }
+  }
+}
+
+void write_all(const TempFile& tmp, std::string_view content,
+               const fs::path& target) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(tmp.fd(), data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      throw OutputError("cannot write '" + target.string() +
+                        "': writing failed: " + errno_text(errno));
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+// Best effort: makes the rename itself durable. Failure only weakens the
+// guarantee after a power loss, never correctness, so it is not reported.
+void sync_directory(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+}  // namespace
+
+std::string_view exit_code_name(ExitCode code) {
+  switch (code) {
+    case ExitCode::kOk:
+      return "ok";
+    case ExitCode::kFailure:
+      return "failure";
+    case ExitCode::kInvalidInput:
+      return "invalid_input";
+    case ExitCode::kSolveFailed:
+      return "solve_failed";
+  }
+  return "failure";
+}
+
+Error::Error(ExitCode code, const std::string& message)
+    : std::runtime_error(message), code_(code) {}
+
+InputError::InputError(const std::string& message, std::string key)
+    : Error(ExitCode::kInvalidInput, message), key_(std::move(key)) {}
+
+SolveError::SolveError(const std::string& message)
+    : Error(ExitCode::kSolveFailed, message) {}
+
+OutputError::OutputError(const std::string& message)
+    : Error(ExitCode::kFailure, message) {}
+
+ExitCode exit_code_of(const std::exception& e) {
+  if (const auto* error = dynamic_cast<const Error*>(&e)) {
+    return error->exit_code();
+  }
+  return ExitCode::kFailure;
+}
+
+std::string fnv1a_hex(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string format_number(double value) {
+  std::array<char, 64> buf;
+  const auto [end, ec] =
+      std::to_chars(buf.data(), buf.data() + buf.size(), value);
+  // 64 bytes always hold the shortest form of a double.
+  if (ec != std::errc()) return "nan";
+  return std::string(buf.data(), end);
+}
+
+void write_file_atomic(const fs::path& path, std::string_view content) {
+  if (path.filename().empty()) {
+    throw OutputError("cannot write '" + path.string() + "': not a file name");
+  }
+  TempFile tmp = create_temp_beside(path);
+  write_all(tmp, content, path);
+  // Without fsync a crash after the rename can expose an empty file, which
+  // is exactly the truncation the rename is meant to rule out.
+  if (::fsync(tmp.fd()) != 0) {
+    throw OutputError("cannot write '" + path.string() +
+                      "': flushing to disk failed: " + errno_text(errno));
+  }
+  if (const int err = tmp.close(); err != 0) {
+    throw OutputError("cannot write '" + path.string() +
+                      "': closing failed: " + errno_text(err));
+  }
+  if (::rename(tmp.path().c_str(), path.c_str()) != 0) {
+    throw OutputError("cannot write '" + path.string() +
+                      "': renaming the temporary file into place failed: " +
+                      errno_text(errno));
+  }
+  tmp.release();
+  sync_directory(tmp.path().parent_path());
+}
+
+void write_json_atomic(const fs::path& path, const nlohmann::json& value) {
+  // Replacing invalid UTF-8 (say, from a file name in a message) beats
+  // throwing away a finished run's results over it.
+  write_file_atomic(path, value.dump(2, ' ', false,
+                                     nlohmann::json::error_handler_t::replace) +
+                              "\n");
+}
+
+CsvWriter::CsvWriter(std::vector<std::string> header)
+    : header_(std::move(header)) {
+  if (header_.empty()) {
+    throw std::invalid_argument("CsvWriter: the header has no columns");
+  }
+}
+
+void CsvWriter::add_row(const std::vector<double>& row) {
+  if (row.size() != header_.size()) {
+    throw std::invalid_argument("CsvWriter: row " + std::to_string(rows_ + 1) +
+                                " has " + std::to_string(row.size()) +
+                                " values, the header has " +
+                                std::to_string(header_.size()) + " columns");
+  }
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (i > 0) body_ += ',';
+    body_ += format_number(row[i]);
+  }
+  body_ += '\n';
+  ++rows_;
+}
+
+std::string CsvWriter::str() const {
+  std::string text;
+  for (std::size_t i = 0; i < header_.size(); ++i) {
+    if (i > 0) text += ',';
+    text += csv_cell(header_[i]);
+  }
+  text += '\n';
+  return text + body_;
+}
+
+void CsvWriter::write(const fs::path& path) const {
+  write_file_atomic(path, str());
+}
+
+void prepare_output_dir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw OutputError("output folder '" + dir.string() +
+                      "' exists and is not a directory");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw OutputError("cannot create output folder '" + dir.string() +
+                      "': " + ec.message());
+  }
+  fs::remove(dir / "error.json", ec);
+  if (ec) {
+    throw OutputError("cannot remove stale '" + (dir / "error.json").string() +
+                      "': " + ec.message());
+  }
+}
+
+fs::path write_error_file(const fs::path& dir, ExitCode exit_code,
+                          std::string_view message, std::string_view key) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw OutputError("cannot create output folder '" + dir.string() +
+                      "': " + ec.message());
+  }
+  nlohmann::json error = {
+      {"exit_code", static_cast<int>(exit_code)},
+      {"kind", exit_code_name(exit_code)},
+      {"message", message},
+  };
+  if (!key.empty()) error["key"] = key;
+  error["rampart_version"] = kVersion;
+  const fs::path path = dir / "error.json";
+  write_json_atomic(path, error);
+  return path;
+}
+
+fs::path write_error_file(const fs::path& dir, const std::exception& error) {
+  const auto* input = dynamic_cast<const InputError*>(&error);
+  return write_error_file(dir, exit_code_of(error), error.what(),
+                          input != nullptr ? input->key() : std::string{});
+}
+
+std::optional<nlohmann::json> read_json_file(
+    const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace rampart::compare

@@ -1,0 +1,167 @@
+#include "rampart/compare/jobs/dem_biaxial_job.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "jobs/scene_groups.hpp"
+#include "rampart/base/version.hpp"
+#include "rampart/compare/jobs/voronoi_backfill.hpp"
+
+namespace rampart::compare {
+namespace {
+
+const std::vector<std::string> kSeriesColumns = {"step",
+                                                 "time",
+                                                 "height",
+                                                 "width",
+                                                 "axial_strain",
+                                                 "lateral_strain",
+                                                 "volumetric_strain",
+                                                 "deviatoric_strain",
+                                                 "sigma1",
+                                                 "sigma1_bottom",
+                                                 "sigma3",
+                                                 "sigma3_target",
+                                                 "s",
+                                                 "t",
+                                                 "q",
+                                                 "phi_mob",
+                                                 "q_over_p",
+                                                 "void_ratio",
+                                                 "coordination",
+                                                 "fabric_major",
+                                                 "fabric_minor",
+                                                 "fabric_angle",
+                                                 "particle_stress_major",
+                                                 "particle_stress_minor",
+                                                 "particle_stress_angle",
+                                                 "inertial_number",
+                                                 "kinetic_energy",
+                                                 "membrane_hits"};
+
+std::vector<double> series_row(const dem::BiaxialRow& r) {
+  return {static_cast<double>(r.step),
+          r.time,
+          r.height,
+          r.width,
+          r.strain.axial,
+          r.strain.lateral,
+          r.strain.volumetric,
+          r.strain.deviatoric,
+          r.sigma1,
+          r.sigma1_bottom,
+          r.sigma3,
+          r.sigma3_target,
+          r.s,
+          r.t,
+          r.q,
+          r.phi_mob_deg,
+          r.q_over_p,
+          r.void_ratio,
+          r.coordination,
+          r.fabric.major,
+          r.fabric.minor,
+          r.fabric.angle_deg,
+          r.particle_stress.major,
+          r.particle_stress.minor,
+          r.particle_stress.angle_deg,
+          r.inertial_number,
+          r.kinetic_energy,
+          r.membrane_hits};
+}
+
+}  // namespace
+
+dem::BiaxialSceneOptions dem_biaxial_options(const Case& c) {
+  dem::BiaxialSceneOptions o;
+  o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed"));
+  auto& b = o.biaxial;
+  b.width_particles = static_cast<double>(c.get_int("biaxial.width_particles"));
+  b.confining_pressure = c.get_double("biaxial.confining_pressure");
+  if (!dem::parse_biaxial_protocol(c.get_string("biaxial.protocol"),
+                                   &b.protocol))
+    throw InputError("biaxial.protocol: unknown value", "biaxial.protocol");
+  b.platen_velocity = c.get_double("biaxial.platen_velocity");
+  b.axial_strain_limit = c.get_double("biaxial.axial_strain_limit");
+  b.deviatoric_strain_limit = c.get_double("biaxial.deviatoric_strain_limit");
+  b.platen_friction = c.get_double("biaxial.platen_friction");
+  b.rays_per_particle = c.get_double("biaxial.rays_per_particle");
+  b.servo_gain = c.get_double("biaxial.servo_gain");
+  b.servo_window = c.get_int("biaxial.servo_window");
+  b.confinement_tolerance = c.get_double("biaxial.confinement_tolerance");
+  read_scene_groups(c, &o.particles, &o.packing, &o.dem);
+  o.output.interval = c.get_double("output.interval");
+  std::string why;
+  if (!o.validate(&why)) throw InputError(why, why.substr(0, why.find(' ')));
+  return o;
+}
+
+nlohmann::json run_dem_biaxial_job(const Case& c,
+                                   const std::filesystem::path& dir) {
+  const dem::BiaxialSceneOptions o = dem_biaxial_options(c);
+  nlohmann::json backfill_summary;
+  dem::BiaxialScene scene(o,
+                          biaxial_backfill_from_case(c, o, &backfill_summary));
+  ProgressLine progress("biaxial");
+  scene.set_progress([&progress](const dem::BiaxialRow& row, double f) {
+    if (row.step == 0) progress.start();
+    char detail[80];
+    std::snprintf(detail, sizeof detail, "axial %.4f  phi %.1f deg  I %.1e",
+                  row.strain.axial, row.phi_mob_deg, row.inertial_number);
+    progress(f, row.step, detail);
+  });
+  const dem::BiaxialResult r = scene.run();
+  if (r.status.kind == dem::Termination::kInvalidInput)
+    throw InputError(r.status.message);
+  // A step limit while shearing is an outcome (the rows so far are
+  // written); one before shearing left no test.
+  if (r.status.failed() || r.rows.empty())
+    throw SolveError(std::string("DEM biaxial ") +
+                     dem::termination_name(r.status.kind) + ": " +
+                     r.status.message);
+
+  CsvWriter series(kSeriesColumns);
+  for (const dem::BiaxialRow& row : r.rows) series.add_row(series_row(row));
+  const dem::BiaxialSummary& s = r.summary;
+  const bool small = o.biaxial.protocol == dem::BiaxialProtocol::kSmallStrain;
+  double max_inertial = 0.0;
+  for (const dem::BiaxialRow& row : r.rows)
+    max_inertial = std::max(max_inertial, row.inertial_number);
+  nlohmann::json summary = {
+      {"scene", "biaxial"},
+      {"protocol", dem::biaxial_protocol_name(o.biaxial.protocol)},
+      {"phi_peak_deg", s.phi_peak_deg},
+      {"axial_strain_at_peak", s.axial_strain_at_peak},
+      {"phi_crit_deg", s.phi_crit_deg},
+      {"critical_state_reached", s.critical_state},
+      {"crit_window_phi_change_deg", s.crit_phi_change_deg},
+      {"crit_window_volumetric_change", s.crit_volumetric_change},
+      {"void_ratio_initial", s.void_ratio_initial},
+      {"coordination_initial", s.coordination_initial},
+      {"coordination_crit", s.coordination_crit},
+      {"volumetric_strain_final", s.volumetric_strain_final},
+      {"G0", small ? nlohmann::json(s.G0) : nlohmann::json()},
+      {"inertial_number_max", max_inertial},
+      {"particle_size", scene.particle_size()},
+      {"particles", s.particles},
+      {"steps", s.steps},
+      {"confinement_steps", s.confinement_steps},
+      {"confinement_error", s.confinement_error},
+      {"shear_steps", s.shear_steps},
+      {"seconds", s.seconds},
+      {"ms_per_step", s.ms_per_step},
+      {"state_hash", std::to_string(r.final_hash)},
+      {"termination", dem::termination_name(r.status.kind)},
+      {"backfill", backfill_summary},
+      {"rampart_version", kVersion},
+      {"case", c.to_json()}};
+  prepare_output_dir(dir);
+  write_resolved_case(dir, c);
+  series.write(dir / "series.csv");
+  write_json_atomic(dir / "summary.json", summary);
+  return summary;
+}
+
+}  // namespace rampart::compare

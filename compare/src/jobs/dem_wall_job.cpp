@@ -1,0 +1,239 @@
+#include "rampart/compare/jobs/dem_wall_job.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "jobs/scene_groups.hpp"
+#include "rampart/base/angles.hpp"
+#include "rampart/base/version.hpp"
+#include "rampart/compare/jobs/voronoi_backfill.hpp"
+#include "rampart/theory/earth_pressure.hpp"
+
+namespace rampart::compare {
+namespace {
+
+// series.csv columns, in WallRow's order.
+const std::vector<std::string> kSeriesColumns = {"step",
+                                                 "time",
+                                                 "d",
+                                                 "d_over_H",
+                                                 "P",
+                                                 "T",
+                                                 "tan_delta",
+                                                 "H",
+                                                 "e",
+                                                 "K",
+                                                 "global_height",
+                                                 "global_e",
+                                                 "heave",
+                                                 "coordination",
+                                                 "kinetic_energy",
+                                                 "inertial_number",
+                                                 "wall_contacts",
+                                                 "P_mean",
+                                                 "T_mean",
+                                                 "K_mean"};
+
+std::vector<double> series_row(const dem::WallRow& r) {
+  return {static_cast<double>(r.step),
+          r.time,
+          r.d,
+          r.d_over_h,
+          r.P,
+          r.T,
+          r.tan_delta,
+          r.H,
+          r.e,
+          r.K,
+          r.global_height,
+          r.global_e,
+          r.heave,
+          r.coordination,
+          r.kinetic_energy,
+          r.inertial_number,
+          static_cast<double>(r.wall_contacts),
+          r.P_mean,
+          r.T_mean,
+          r.K_mean};
+}
+
+nlohmann::json snapshots_json(const std::vector<dem::WallSnapshot>& snapshots) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const dem::WallSnapshot& s : snapshots) {
+    nlohmann::json particles = nlohmann::json::array(),
+                   contacts = nlohmann::json::array();
+    for (const dem::SnapshotParticle& p : s.particles)
+      particles.push_back(
+          {{"id", p.id},
+           {"position", {p.position.x, p.position.y}},
+           {"angle", p.angle},
+           {"rotation", p.rotation},
+           {"displacement", {p.displacement.x, p.displacement.y}},
+           {"velocity", {p.velocity.x, p.velocity.y}}});
+    for (const dem::SnapshotContact& k : s.contacts)
+      contacts.push_back({{"a", k.a},
+                          {"b", k.b},
+                          {"normal", {k.normal.x, k.normal.y}},
+                          {"normal_force", k.normal_force},
+                          {"tangent_force", k.tangent_force},
+                          {"point", {k.point.x, k.point.y}}});
+    nlohmann::json e = nlohmann::json::array();
+    for (double v : s.void_ratio.e)
+      e.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
+    all.push_back({{"d_over_H", s.d_over_h_target},
+                   {"d_over_H_actual", s.row.d_over_h},
+                   {"K", s.row.K},
+                   {"particles", particles},
+                   {"contacts", contacts},
+                   {"void_ratio_grid",
+                    {{"x0", s.void_ratio.x0},
+                     {"x1", s.void_ratio.x1},
+                     {"cell", s.void_ratio.cell},
+                     {"nx", s.void_ratio.nx},
+                     {"ny", s.void_ratio.ny},
+                     {"e", e}}}});
+  }
+  return {
+      {"format", "rampart.wall-snapshots"}, {"version", 2}, {"snapshots", all}};
+}
+
+// NaN is not JSON: a value that could not be measured is null.
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+}  // namespace
+
+double wall_width_ratio(const Case& c) {
+  if (c.get_string("wall.width_from") == "ratio")
+    return c.get_double("wall.width_ratio");
+  // The critical Coulomb plane from the toe for the expected phi and the
+  // most friction a wall contact can carry (Box2D mixes sqrt(mu_w mu)),
+  // capped at phi; its reach H cot(t), plus the margin.
+  const double phi = c.get_double("wall.mechanism_phi");
+  const double contact = std::sqrt(c.get_double("wall.friction") *
+                                   c.get_double("particles.friction"));
+  const double delta = std::min(phi, deg(std::atan(contact)));
+  const bool passive = c.get_string("wall.mode") == "passive";
+  const double t = rad(theory::coulomb_critical_plane_deg(phi, delta, passive));
+  return 1.0 / std::tan(t) +
+         c.get_double("wall.width_margin") /
+             static_cast<double>(c.get_int("wall.height_particles"));
+}
+
+namespace {
+// How the run ended its travel, with the criterion when a rule did.
+nlohmann::json stop_json(const dem::WallSceneOptions& o,
+                         const dem::WallSummary& s) {
+  nlohmann::json j = {{"rule", o.stop.when_settled ? "settled" : "travel"}};
+  if (!o.stop.when_settled) return j;
+  j["window_d_over_H"] = o.stop.window;
+  j["tolerance"] = o.stop.tolerance;
+  j["criterion"] =
+      "three consecutive windows after the peak, mean K within the "
+      "tolerance of their mean";
+  j["settled"] = s.settled;
+  j["d_over_H_stopped"] = s.d_over_h_final;
+  return j;
+}
+}  // namespace
+
+dem::WallSceneOptions dem_wall_options(const Case& c) {
+  dem::WallSceneOptions o;
+  o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed"));
+  if (!dem::parse_wall_mode(c.get_string("wall.mode"), &o.wall.mode) ||
+      !dem::parse_wall_condition(c.get_string("wall.condition"),
+                                 &o.wall.condition))
+    throw InputError("wall.mode / wall.condition: unknown value", "wall.mode");
+  o.wall.height_particles =
+      static_cast<double>(c.get_int("wall.height_particles"));
+  o.wall.width_ratio = wall_width_ratio(c);
+  o.wall.friction = c.get_double("wall.friction");
+  o.wall.velocity = c.get_double("wall.velocity");
+  o.wall.travel = c.get_double("wall.travel");
+  o.stop.when_settled = c.get_string("wall.stop") == "settled";
+  o.stop.window = c.get_double("wall.settle_window");
+  o.stop.tolerance = c.get_double("wall.settle_tolerance");
+  // Voronoi cells come from wall_backfill_from_case, not from the scene.
+  read_scene_groups(c, &o.particles, &o.packing, &o.dem);
+  o.output.interval = c.get_double("output.interval");
+  o.output.snapshots = c.get_doubles("output.snapshots");
+  o.output.void_ratio_cell = c.get_double("output.void_ratio_cell");
+  std::string why;
+  if (!o.validate(&why)) {
+    // The scene names fields by their case keys ("wall.friction = ...").
+    throw InputError(why, why.substr(0, why.find(' ')));
+  }
+  return o;
+}
+
+nlohmann::json run_dem_wall_job(const Case& c,
+                                const std::filesystem::path& dir) {
+  const dem::WallSceneOptions o = dem_wall_options(c);
+  nlohmann::json backfill_summary;
+  dem::WallScene scene(o, wall_backfill_from_case(c, o, &backfill_summary));
+  ProgressLine progress("wall");
+  scene.set_progress([&progress](const dem::WallRow& row, double f) {
+    if (row.step == 0) progress.start();
+    char detail[64];
+    std::snprintf(detail, sizeof detail, "d/H %.4f  K %.3f", row.d_over_h,
+                  row.K_mean);
+    progress(f, row.step, detail);
+  });
+  const dem::WallResult r = scene.run();
+  if (r.status.kind == dem::Termination::kInvalidInput)
+    throw InputError(r.status.message);
+  if (r.status.failed())
+    throw SolveError(std::string("DEM wall ") +
+                     dem::termination_name(r.status.kind) + ": " +
+                     r.status.message);
+
+  if (!r.summary.quasi_static)
+    std::fprintf(stderr,
+                 "rampart: warning: the wall's inertial number %.2g is above "
+                 "the quasi-static limit 1e-3 (methods 3.4): K includes "
+                 "inertia; a slower wall.velocity or a taller backfill "
+                 "lowers it\n",
+                 r.summary.inertial_number);
+  CsvWriter series(kSeriesColumns);
+  for (const dem::WallRow& row : r.rows) series.add_row(series_row(row));
+  const dem::WallSummary& s = r.summary;
+  nlohmann::json summary = {
+      {"scene", "wall"},
+      {"mode", dem::wall_mode_name(o.wall.mode)},
+      {"condition", dem::wall_condition_name(o.wall.condition)},
+      {"K_peak", s.K_peak},
+      {"d_over_H_at_peak", s.d_over_h_at_peak},
+      {"K_critical", s.K_critical},
+      {"K_at_0.5pct", number_or_null(s.K_at_half_percent)},
+      {"delta_mobilised_critical", s.delta_critical_deg},
+      {"particle_size", scene.particle_size()},
+      {"width_ratio", o.wall.width_ratio},
+      {"H0", s.H0},
+      {"W", s.W},
+      {"d_over_H_final", s.d_over_h_final},
+      {"particles", s.particles},
+      {"steps", s.steps},
+      {"motion_steps", s.motion_steps},
+      {"seconds", s.seconds},
+      {"ms_per_step", s.ms_per_step},
+      {"inertial_number", s.inertial_number},
+      {"quasi_static", s.quasi_static},
+      {"stop", stop_json(o, s)},
+      {"state_hash", std::to_string(r.final_hash)},
+      {"termination", dem::termination_name(r.status.kind)},
+      {"backfill", backfill_summary},
+      {"rampart_version", kVersion},
+      {"case", c.to_json()}};
+  prepare_output_dir(dir);
+  write_resolved_case(dir, c);
+  series.write(dir / "series.csv");
+  write_json_atomic(dir / "snapshots.json", snapshots_json(r.snapshots));
+  write_json_atomic(dir / "summary.json", summary);
+  return summary;
+}
+
+}  // namespace rampart::compare

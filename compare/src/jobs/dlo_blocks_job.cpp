@@ -1,0 +1,132 @@
+#include "rampart/compare/jobs/dlo_blocks_job.hpp"
+
+#include <fstream>
+#include <string>
+
+#include "rampart/base/version.hpp"
+#include "rampart/compare/core/output.hpp"
+#include "rampart/compare/jobs/voronoi_backfill.hpp"
+#include "rampart/dlo/block_mechanism.hpp"
+#include "rampart/packing/chamfer.hpp"
+#include "rampart/packing/packing_io.hpp"
+
+namespace rampart::compare {
+namespace {
+
+// Standard gravity: K does not depend on it, the forces in the outputs do.
+constexpr double kGravity = 9.81;  // m/s2
+
+packing::Packing read_packing(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw InputError("blocks.packing = \"" + path + "\": cannot be read",
+                     "blocks.packing");
+  try {
+    packing::Packing p = packing::packing_from_json(nlohmann::json::parse(in));
+    if (p.cells.empty())
+      throw InputError("blocks.packing = \"" + path +
+                           "\": holds no cells (a particle list has no "
+                           "shared edges; give a tessellation)",
+                       "blocks.packing");
+    return p;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("blocks.packing = \"" + path + "\": " + e.what(),
+                     "blocks.packing");
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    throw InputError("blocks.packing = \"" + path + "\": " + e.what(),
+                     "blocks.packing");
+  }
+}
+
+}  // namespace
+
+dlo::BlockWallOptions block_wall_options(const Case& c) {
+  dlo::BlockWallOptions o;
+  o.condition = c.get_string("wall.condition")[0];
+  o.mode = c.get_string("wall.mode") == "active" ? dlo::WallMode::kActive
+                                                 : dlo::WallMode::kPassive;
+  o.friction = c.get_double("particles.friction");
+  o.cohesion = c.get_double("blocks.cohesion");
+  o.wall_friction = c.get_double("wall.friction");
+  o.base_friction = c.get_double("blocks.base_friction");
+  o.unit_weight = c.get_double("particles.density") * kGravity;
+  const double raise = c.get_double("dlo.raise");
+  o.raise = raise > 0 ? raise : -1.0;
+  o.surcharge = c.get_double("blocks.surcharge");
+  return o;
+}
+
+nlohmann::json run_dlo_blocks_job(const Case& c,
+                                  const std::filesystem::path& dir) {
+  const std::string path = c.get_string("blocks.packing");
+  nlohmann::json source;
+  packing::Packing pk;
+  if (path.empty()) {
+    VoronoiBackfill b = wall_in_situ_packing_from_case(c);
+    pk = std::move(b.packing);
+    source = b.summary;
+    source["from"] = "case";
+  } else {
+    pk = read_packing(path);
+    source = {{"from", path}};
+  }
+  const dlo::BlockWallOptions o = block_wall_options(c);
+  dlo::BlockWallGeometry g;
+  dlo::BlockProblem problem;
+  try {
+    problem = dlo::block_wall_problem(pk, o, &g);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("block wall: ") + e.what());
+  }
+  dlo::BlockSolveOptions so;
+  so.solver = c.get_string("dlo.solver");
+  const dlo::BlockResult r = dlo::solve_blocks(problem, so);
+  if (!r.ok())
+    throw SolveError(std::string("block analysis ") +
+                     dlo::termination_name(r.termination) + ": " + r.message);
+  const bool passive = o.mode == dlo::WallMode::kPassive;
+  int contacts = 0;
+  for (const dlo::BlockInterface& f : problem.interfaces)
+    contacts += f.b >= 0 ? 2 : 0;
+  nlohmann::json summary = {
+      {"scene", "dlo-blocks"},
+      {"K", dlo::block_wall_K(r.lambda, g)},
+      {"lambda", r.lambda},
+      {"wall_force", r.lambda},
+      {"mode", passive ? "passive" : "active"},
+      {"condition", std::string(1, o.condition)},
+      {"blocks", problem.blocks.size()},
+      {"interfaces", problem.interfaces.size()},
+      {"block_interfaces", g.block_interfaces},
+      {"contacts", contacts},
+      {"wall_contacts", g.wall_contacts},
+      {"dropped_interfaces", g.dropped_interfaces},
+      {"retained_height", g.retained_height},
+      {"raise", g.raise},
+      {"particle_size", g.particle_size},
+      {"bulk_unit_weight", g.bulk_unit_weight},
+      {"void_ratio", packing::void_ratio(pk)},
+      {"chamfer", pk.chamfer},
+      {"skin", pk.skin},
+      {"solver", so.solver},
+      {"lp_rows", r.lp_rows},
+      {"lp_columns", r.lp_columns},
+      {"lp_iterations", r.lp_iterations},
+      {"seconds", r.seconds},
+      {"termination", dlo::termination_name(r.termination)},
+      {"packing", source},
+      {"rampart_version", kVersion},
+      {"case", c.to_json()}};
+  prepare_output_dir(dir);
+  write_resolved_case(dir, c);
+  write_json_atomic(dir / "packing.json", packing::packing_to_json(pk));
+  write_json_atomic(dir / "mechanism.json",
+                    dlo::block_mechanism_json(problem, r));
+  write_file_atomic(dir / "mechanism.svg",
+                    dlo::block_mechanism_svg(problem, r));
+  write_json_atomic(dir / "summary.json", summary);
+  return summary;
+}
+
+}  // namespace rampart::compare

@@ -1,0 +1,175 @@
+#include "rampart/compare/jobs/dlo_job.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "rampart/base/angles.hpp"
+#include "rampart/base/version.hpp"
+#include "rampart/dlo/mechanism.hpp"
+#include "rampart/theory/earth_pressure.hpp"
+
+namespace rampart::compare {
+namespace {
+
+// The case key a wall-validation message is about (messages start with
+// the quantity's name).
+std::string key_of(const std::string& why) {
+  for (const char* k : {"phi", "delta", "height", "width", "raise", "gamma",
+                        "cohesion", "base_phi", "surcharge"})
+    if (why.rfind(k, 0) == 0) return std::string("dlo.") + k;
+  if (why.rfind("condition", 0) == 0) return "wall.condition";
+  return "dlo";
+}
+
+nlohmann::json solve_summary(const dlo::DloResult& r,
+                             const dlo::DloOptions& o) {
+  return {{"nodes", r.nodes},
+          {"potential_discontinuities", r.potential_discontinuities},
+          {"lp_discontinuities", r.lp_discontinuities},
+          {"active_discontinuities", r.active_discontinuities},
+          {"solver", o.solver},
+          {"adaptive", o.adaptive},
+          {"lp_iterations", r.lp_iterations},
+          {"adaptive_rounds", r.adaptive_rounds},
+          {"seconds", r.seconds},
+          {"termination", dlo::termination_name(r.termination)},
+          {"rampart_version", kVersion}};
+}
+
+dlo::DloResult solve_or_throw(const dlo::Problem& p, const dlo::DloOptions& o) {
+  dlo::DloResult r = dlo::solve_dlo(p, o);
+  if (r.termination != dlo::LpTermination::kOptimal) {
+    const std::string why = std::string("DLO ") +
+                            dlo::termination_name(r.termination) + ": " +
+                            r.message;
+    throw SolveError(why);
+  }
+  return r;
+}
+
+void write_outputs(const dlo::Problem& p, const dlo::DloResult& r,
+                   const nlohmann::json& summary,
+                   const std::filesystem::path& dir, const Case* resolved) {
+  prepare_output_dir(dir);
+  if (resolved) write_resolved_case(dir, *resolved);
+  write_json_atomic(dir / "mechanism.json", dlo::mechanism_json(p, r));
+  write_file_atomic(dir / "mechanism.svg", dlo::mechanism_svg(p, r));
+  write_json_atomic(dir / "summary.json", summary);
+}
+
+}  // namespace
+
+dlo::WallOptions dlo_wall_options(const Case& c) {
+  dlo::WallOptions w;
+  const double size = c.get_double("particles.size");
+  w.height =
+      c.get_double("dlo.height") > 0
+          ? c.get_double("dlo.height")
+          : static_cast<double>(c.get_int("wall.height_particles")) * size;
+  w.width = c.get_double("dlo.width") > 0
+                ? c.get_double("dlo.width")
+                : c.get_double("wall.width_ratio") * w.height;
+  if (c.get_double("dlo.width") <= 0 &&
+      c.get_string("dlo.width_from") == "mechanism") {
+    // As far as Coulomb's critical plane through the toe reaches, plus
+    // the margin: his planar wedge reaches further than the curved
+    // mechanisms of a rough wall, so a domain this wide holds them.
+    const bool passive = c.get_string("wall.mode") != "active";
+    const double t = rad(theory::coulomb_critical_plane_deg(
+        c.get_double("dlo.phi"), c.get_double("dlo.delta"), passive));
+    w.width =
+        std::max(0.5, (1.0 + c.get_double("dlo.width_margin")) / std::tan(t)) *
+        w.height;
+  }
+  w.condition = c.get_string("wall.condition")[0];
+  w.raise =
+      c.get_double("dlo.raise") > 0 ? c.get_double("dlo.raise") : 5.0 * size;
+  w.mode = c.get_string("wall.mode") == "active" ? dlo::WallMode::kActive
+                                                 : dlo::WallMode::kPassive;
+  w.soil.friction_deg = c.get_double("dlo.phi");
+  w.soil.cohesion = c.get_double("dlo.cohesion");
+  w.soil.unit_weight = c.get_double("dlo.gamma");
+  w.wall_friction_deg = c.get_double("dlo.delta");
+  w.base_friction_deg = c.get_double("dlo.base_phi");
+  w.surcharge = c.get_double("dlo.surcharge");
+  std::string why;
+  if (!w.validate(&why)) {
+    const std::string key = key_of(why);
+    throw InputError((key == "wall.condition" ? "wall." : "dlo.") + why, key);
+  }
+  return w;
+}
+
+Case dlo_wall_case_for(const Case& c, double phi_deg, double delta_deg) {
+  Case d = c;
+  d.set("scene.kind", std::string("dlo-wall"));
+  d.set("dlo.phi", phi_deg);
+  d.set("dlo.delta", std::min(delta_deg, phi_deg));
+  d.set("dlo.base_phi", deg(std::atan(c.get_double("particles.friction"))));
+  d.validate();
+  return d;
+}
+
+dlo::DloOptions dlo_solver_options(const Case& c) {
+  dlo::DloOptions o;
+  o.nodes = static_cast<int>(c.get_int("dlo.nodes"));
+  o.solver = c.get_string("dlo.solver");
+  o.adaptive = c.get_bool("dlo.adaptive");
+  o.time_limit = c.get_double("dlo.time_limit");
+  o.tolerance = c.get_double("dlo.tolerance");
+  return o;
+}
+
+double earth_pressure_coefficient(const dlo::WallOptions& w,
+                                  double wall_force) {
+  return 2.0 * wall_force / (w.soil.unit_weight * w.height * w.height);
+}
+
+nlohmann::json run_dlo_wall_job(const Case& c,
+                                const std::filesystem::path& dir) {
+  const dlo::WallOptions w = dlo_wall_options(c);
+  const dlo::DloOptions o = dlo_solver_options(c);
+  const dlo::Problem p = dlo::wall_problem(w);
+  const dlo::DloResult r = solve_or_throw(p, o);
+  // The block moves along +x (passive) or -x (active); the force on the
+  // wall from the soil is what holds it, so active flips the sign.
+  const double wall_force =
+      w.mode == dlo::WallMode::kPassive ? r.block_force : -r.block_force;
+  nlohmann::json s = solve_summary(r, o);
+  s["scene"] = "dlo-wall";
+  s["mode"] = w.mode == dlo::WallMode::kPassive ? "passive" : "active";
+  s["condition"] = std::string(1, w.condition);
+  s["phi"] = w.soil.friction_deg;
+  s["delta"] = w.wall_friction_deg;
+  s["height"] = w.height;
+  s["width"] = w.width;
+  s["gamma"] = w.soil.unit_weight;
+  s["lambda"] = wall_force;
+  s["K"] = earth_pressure_coefficient(w, wall_force);
+  write_outputs(p, r, s, dir, &c);
+  return s;
+}
+
+nlohmann::json run_dlo_footing_job(const dlo::FootingOptions& f,
+                                   const dlo::DloOptions& o,
+                                   const std::filesystem::path& dir) {
+  std::string why;
+  if (!f.validate(&why)) throw InputError(why, "footing");
+  if (!o.validate(&why)) throw InputError(why, "dlo");
+  const dlo::Problem p = dlo::footing_problem(f);
+  const dlo::DloResult r = solve_or_throw(p, o);
+  nlohmann::json s = solve_summary(r, o);
+  s["scene"] = "dlo-footing";
+  // The model is the half footing: the full collapse load is twice its force.
+  const double load = 2.0 * r.block_force;
+  s["lambda"] = load;
+  s["breadth"] = f.breadth;
+  s["cohesion"] = f.soil.cohesion;
+  s["phi"] = f.soil.friction_deg;
+  if (f.soil.cohesion > 0) s["Nc"] = load / (f.soil.cohesion * f.breadth);
+  write_outputs(p, r, s, dir, nullptr);
+  return s;
+}
+
+}  // namespace rampart::compare

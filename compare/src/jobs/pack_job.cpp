@@ -1,0 +1,164 @@
+#include "rampart/compare/jobs/pack_job.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "rampart/base/version.hpp"
+#include "rampart/packing/chamfer.hpp"
+#include "rampart/packing/descriptors.hpp"
+#include "rampart/packing/imc.hpp"
+#include "rampart/packing/packing_io.hpp"
+#include "rampart/packing/seeds.hpp"
+#include "rampart/packing/skin.hpp"
+#include "rampart/packing/voronoi.hpp"
+
+namespace rampart::compare {
+
+namespace pk = rampart::packing;
+
+namespace {
+
+pk::SeedOptions seed_options(const Case& c) {
+  pk::SeedOptions o;
+  if (!pk::parse_seed_kind(c.get_string("packing.seeds"), &o.kind))
+    throw InputError("packing.seeds: unknown seed kind", "packing.seeds");
+  o.count = static_cast<int>(c.get_int("packing.count"));
+  o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed"));
+  o.angle_deg = c.get_double("packing.angle");
+  o.jitter = c.get_double("packing.jitter");
+  return o;
+}
+
+pk::ImcOptions imc_options(const Case& c) {
+  pk::ImcOptions o;
+  o.descriptor = c.get_string("packing.imc.target") == "area"
+                     ? pk::ImcDescriptor::kArea
+                     : pk::ImcDescriptor::kCircularity;
+  o.mean = c.get_double("packing.imc.mean");
+  o.sd = c.get_double("packing.imc.sd");
+  o.bins = static_cast<int>(c.get_int("packing.imc.bins"));
+  o.max_attempts = static_cast<int>(c.get_int("packing.imc.max_attempts"));
+  o.tries_per_seed = static_cast<int>(c.get_int("packing.imc.tries_per_seed"));
+  o.tolerance = c.get_double("packing.imc.tolerance");
+  // A stream of its own, so the seeds and the moves never share draws.
+  o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed")) * 2 + 1;
+  return o;
+}
+
+std::string imc_series(const pk::ImcResult& r) {
+  CsvWriter csv({"iteration", "attempts", "accepted", "error"});
+  csv.add_row({0, 0, 0, r.error_initial});
+  for (const pk::ImcStep& s : r.steps)
+    csv.add_row(
+        {double(s.iteration), double(s.attempts), double(s.accepted), s.error});
+  return csv.str();
+}
+
+nlohmann::json describe(const pk::Packing& p) {
+  double circ = 0.0;
+  for (const auto& cell : p.cells) circ += pk::circularity(cell);
+  const double n = static_cast<double>(p.cells.size());
+  const double mean_area = p.cell_area_sum() / n;
+  double var = 0.0;
+  for (const auto& cell : p.cells)
+    var += (cell.area() - mean_area) * (cell.area() - mean_area);
+  const pk::Grading g = pk::grading(p);
+  return {{"cells", p.cells.size()},
+          {"contacts", p.contacts.size()},
+          {"domain_area", p.domain.area()},
+          {"cell_area_sum", p.cell_area_sum()},
+          {"void_ratio", pk::void_ratio(p)},
+          {"mean_area", mean_area},
+          {"area_cv", std::sqrt(var / n) / mean_area},
+          {"mean_circularity", circ / n},
+          {"grading",
+           {{"D10", g.d10},
+            {"D30", g.d30},
+            {"D60", g.d60},
+            {"U", g.uniformity},
+            {"Z", g.curvature}}}};
+}
+
+}  // namespace
+
+PackResult make_pack(const Case& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const pk::Rect domain{0.0, 0.0, c.get_double("packing.width"),
+                        c.get_double("packing.height")};
+  const pk::SeedOptions so = seed_options(c);
+  std::vector<pk::Vec2> seeds = pk::make_seeds(domain, so);
+  if (seeds.empty())
+    throw InputError("packing.count = " + std::to_string(so.count) +
+                         ": the rotated grid left no seed inside the domain",
+                     "packing.count");
+
+  PackResult out;
+  nlohmann::json imc_summary;
+  if (c.get_string("packing.imc.target") != "none") {
+    const pk::ImcOptions io = imc_options(c);
+    std::string why;
+    if (!io.validate(domain, static_cast<int>(seeds.size()), &why))
+      throw InputError("packing.imc: " + why, "packing.imc.mean");
+    const pk::ImcResult r = pk::run_imc(domain, seeds, io);
+    seeds = r.seeds;
+    imc_summary = {{"target", c.get_string("packing.imc.target")},
+                   {"error_initial", r.error_initial},
+                   {"error_final", r.error_final},
+                   {"iterations", r.iterations},
+                   {"attempts", r.attempts},
+                   {"accepted", r.accepted},
+                   {"stop_reason", r.stop_reason},
+                   {"seconds", r.seconds}};
+    out.imc_csv = imc_series(r);
+  }
+
+  pk::TessellationOptions tessellation;
+  tessellation.min_edge = c.get_double("packing.min_edge");
+  pk::TessellationReport report;
+  pk::Packing p = pk::tessellate(domain, seeds, tessellation, &report);
+  if (!report.ok) {
+    if (report.error.rfind("min_edge", 0) == 0)
+      throw InputError("packing." + report.error, "packing.min_edge");
+    throw SolveError("tessellation failed: " + report.error);
+  }
+  std::string why;
+  pk::Packing cut;
+  if (!pk::chamfer(p, c.get_double("packing.chamfer"), &cut, &why,
+                   tessellation.min_edge))
+    throw InputError("packing." + why, "packing.chamfer");
+  if (!pk::shrink_by_skin(cut, c.get_double("packing.skin"), &out.packing, &why,
+                          tessellation.min_edge))
+    throw InputError("packing." + why, "packing.skin");
+
+  nlohmann::json s = describe(out.packing);
+  s["scene"] = "pack";
+  s["rampart_version"] = kVersion;
+  s["seeds"] = {{"kind", c.get_string("packing.seeds")},
+                {"seed", c.get_int("scene.seed")},
+                {"requested", so.count},
+                {"merged", report.merged_seeds},
+                {"moved_off_boundary", report.moved_seeds}};
+  s["chamfer"] = out.packing.chamfer;
+  s["skin"] = out.packing.skin;
+  if (!imc_summary.is_null()) s["imc"] = imc_summary;
+  s["seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+          .count();
+  out.summary = std::move(s);
+  return out;
+}
+
+nlohmann::json run_pack_job(const Case& c, const std::filesystem::path& dir) {
+  PackResult r = make_pack(c);
+  prepare_output_dir(dir);
+  write_resolved_case(dir, c);
+  write_json_atomic(dir / "packing.json", pk::packing_to_json(r.packing));
+  write_file_atomic(dir / "packing.svg", pk::packing_svg(r.packing));
+  if (!r.imc_csv.empty()) write_file_atomic(dir / "imc.csv", r.imc_csv);
+  // The summary goes last: its presence marks a complete run.
+  write_json_atomic(dir / "summary.json", r.summary);
+  return r.summary;
+}
+
+}  // namespace rampart::compare

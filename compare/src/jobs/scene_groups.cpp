@@ -1,0 +1,62 @@
+#include "jobs/scene_groups.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rampart::compare {
+
+void read_scene_groups(const Case& c, dem::SceneParticles* p,
+                       dem::ScenePacking* packing, dem::SceneDem* dem) {
+  const std::string& shape = c.get_string("particles.shape");
+  if (shape != "voronoi" && !packing::parse_shape_family(shape, &p->shape))
+    throw InputError("particles.shape = \"" + shape + "\": unknown shape",
+                     "particles.shape");
+  p->size = c.get_double("particles.size");
+  p->size_max = c.get_double("particles.size_max");
+  p->aspect_ratio = c.get_double("particles.aspect_ratio");
+  p->vertices = static_cast<int>(c.get_int("particles.vertices"));
+  p->density = c.get_double("particles.density");
+  p->friction = c.get_double("particles.friction");
+  packing->skin = c.get_double("packing.skin");
+  dem->dt = c.get_double("dem.dt");
+  dem->velocity_iterations =
+      static_cast<int>(c.get_int("dem.velocity_iterations"));
+  dem->position_iterations =
+      static_cast<int>(c.get_int("dem.position_iterations"));
+  dem->gravity = c.get_double("dem.gravity");
+  dem->deposition_friction = c.get_double("dem.deposition_friction");
+}
+
+ProgressLine::ProgressLine(std::string scene)
+    : scene_(std::move(scene)),
+      terminal_(isatty(fileno(stderr)) != 0),
+      start_(std::chrono::steady_clock::now()) {}
+
+void ProgressLine::start() { start_ = std::chrono::steady_clock::now(); }
+
+void ProgressLine::operator()(double fraction, long steps,
+                              const std::string& detail) {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+          .count();
+  const double ms_per_step =
+      steps > 0 ? 1e3 * elapsed / static_cast<double>(steps) : 0.0;
+  const double left =
+      fraction > 0 ? std::max(0.0, elapsed * (1 - fraction) / fraction) : 0.0;
+  if (terminal_) {
+    const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 30);
+    std::fprintf(stderr, "\r[%-30s] %s  %.2f ms/step  %.0f s left ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 detail.c_str(), ms_per_step, left);
+    if (fraction >= 1.0) std::fprintf(stderr, "\n");
+  } else if (fraction >= next_) {
+    std::fprintf(
+        stderr, "rampart: %s %3.0f %%  %s  %.2f ms/step  %.0f s left\n",
+        scene_.c_str(), 100 * fraction, detail.c_str(), ms_per_step, left);
+    while (next_ <= fraction) next_ += 0.1;
+  }
+}
+
+}  // namespace rampart::compare

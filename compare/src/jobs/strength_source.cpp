@@ -1,0 +1,70 @@
+#include "rampart/compare/jobs/strength_source.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+#include "rampart/compare/jobs/dem_biaxial_job.hpp"
+
+namespace rampart::compare {
+namespace {
+
+// The sections of a resolved case (its JSON form) a biaxial run reads;
+// throws nlohmann::json::exception when one is missing.
+nlohmann::json biaxial_inputs(const nlohmann::json& all) {
+  nlohmann::json in;
+  in["scene"]["seed"] = all.at("scene").at("seed");
+  for (const char* table : {"particles", "packing", "dem", "biaxial"})
+    in[table] = all.at(table);
+  in["output"]["interval"] = all.at("output").at("interval");
+  return in;
+}
+
+}  // namespace
+
+Case biaxial_case_for(const Case& c) {
+  Case b = c;
+  b.set("scene.kind", std::string("biaxial"));
+  return b;
+}
+
+std::string biaxial_content_hash(const Case& c) {
+  // nlohmann::json objects keep their keys sorted, so dump() is canonical.
+  return fnv1a_hex(biaxial_inputs(c.to_json()).dump());
+}
+
+namespace {
+
+// The finished run's summary in CACHE/<hash>/, or null.
+nlohmann::json cached_summary(const Case& c,
+                              const std::filesystem::path& cache) {
+  std::ifstream in(cache / biaxial_content_hash(c) / "summary.json");
+  if (!in) return nullptr;
+  try {
+    nlohmann::json s = nlohmann::json::parse(in);
+    // The same inputs, not just the same hash.
+    if (s.value("scene", "") == "biaxial" && s.contains("case") &&
+        biaxial_inputs(c.to_json()) == biaxial_inputs(s["case"]))
+      return s;
+  } catch (const nlohmann::json::exception&) {
+    // An unreadable summary is a run to redo.
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool has_cached_biaxial(const Case& c, const std::filesystem::path& cache) {
+  return !cached_summary(c, cache).is_null();
+}
+
+nlohmann::json cached_biaxial_summary(const Case& c,
+                                      const std::filesystem::path& cache,
+                                      bool* reused) {
+  nlohmann::json s = cached_summary(c, cache);
+  if (reused) *reused = !s.is_null();
+  if (!s.is_null()) return s;
+  return run_dem_biaxial_job(biaxial_case_for(c),
+                             cache / biaxial_content_hash(c));
+}
+
+}  // namespace rampart::compare

@@ -1,0 +1,321 @@
+#include "rampart/compare/study/study.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace rampart::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+InputError study_error(const fs::path& file, const std::string& field,
+                       const std::string& message) {
+  return InputError(file.string() + ": " + field + ": " + message, field);
+}
+
+// A TOML value as the text --set reads back to the same value.
+std::string set_text(const toml::node& n) {
+  if (const auto* s = n.as_string()) return std::string(**s);
+  if (const auto* i = n.as_integer()) return std::to_string(**i);
+  if (const auto* d = n.as_floating_point()) return format_number(**d);
+  if (const auto* b = n.as_boolean()) return **b ? "true" : "false";
+  if (const auto* a = n.as_array()) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < a->size(); ++k)
+      out += (k ? ", " : "") + set_text(*a->get(k));
+    return out + "]";
+  }
+  return "";
+}
+
+std::optional<double> number(const toml::node* n) {
+  if (n == nullptr) return std::nullopt;
+  if (const auto* i = n->as_integer()) return static_cast<double>(**i);
+  if (const auto* d = n->as_floating_point()) return **d;
+  return std::nullopt;
+}
+
+// The values of one [[axis]] table.
+StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
+  const std::string at = "axis[" + std::to_string(index) + "]";
+  StudyAxis axis;
+  const auto* key = t.get_as<std::string>("key");
+  if (key == nullptr)
+    throw study_error(file, at + ".key", "missing (a case key)");
+  axis.key = **key;
+  const FieldSpec* field = find_field(axis.key);
+  if (field == nullptr)
+    throw study_error(file, at + ".key",
+                      "\"" + axis.key + "\" is not a case key");
+  for (auto&& [k, v] : t) {
+    static const std::set<std::string> known = {"key",  "values", "from", "to",
+                                                "step", "count",  "log"};
+    if (!known.count(std::string(k.str())))
+      throw study_error(file, at + "." + std::string(k.str()),
+                        "unknown field (key, values, from, to, step, count, "
+                        "log)");
+  }
+  const bool integer = field->type() == FieldType::kInt;
+  auto text = [&](double v) {
+    if (integer) {
+      if (v != std::round(v))
+        throw study_error(
+            file, at, axis.key + " takes integers, got " + format_number(v));
+      return std::to_string(static_cast<std::int64_t>(std::round(v)));
+    }
+    return format_number(v);
+  };
+  if (const auto* values = t.get_as<toml::array>("values")) {
+    if (t.contains("from") || t.contains("to"))
+      throw study_error(file, at, "give values or a range, not both");
+    for (const toml::node& v : *values) axis.values.push_back(set_text(v));
+  } else {
+    const auto from = number(t.get("from")), to = number(t.get("to"));
+    if (!from || !to)
+      throw study_error(file, at,
+                        "needs values = [...] or numbers from and to");
+    const auto step = number(t.get("step")), count = number(t.get("count"));
+    const auto* log = t.get_as<bool>("log");
+    const bool geometric = log != nullptr && **log;
+    if (step && count)
+      throw study_error(file, at, "give step or count, not both");
+    if (count) {
+      const int n = static_cast<int>(*count);
+      if (n < 1 || *count != n)
+        throw study_error(file, at + ".count", "must be an integer >= 1");
+      if (geometric && !(*from > 0 && *to > 0))
+        throw study_error(file, at, "a log range needs from, to > 0");
+      for (int k = 0; k < n; ++k) {
+        const double f = n == 1 ? 0.0 : static_cast<double>(k) / (n - 1);
+        const double v = geometric ? *from * std::pow(*to / *from, f)
+                                   : *from + f * (*to - *from);
+        axis.values.push_back(text(k == n - 1 ? *to : v));
+      }
+    } else {
+      if (geometric)
+        throw study_error(file, at, "a log range needs count, not step");
+      const double s = step ? *step : 1.0;
+      if (!(s > 0) || *to < *from)
+        throw study_error(file, at,
+                          "needs step > 0 and to >= from (got from " +
+                              format_number(*from) + ", to " +
+                              format_number(*to) + ")");
+      const double n = std::floor((*to - *from) / s + 1e-9);
+      if (n > 1e6) throw study_error(file, at, "more than 10^6 values");
+      for (int k = 0; k <= static_cast<int>(n); ++k)
+        axis.values.push_back(text(*from + k * s));
+    }
+  }
+  if (axis.values.empty())
+    throw study_error(file, at + ".values", "an axis needs at least one value");
+  return axis;
+}
+
+}  // namespace
+
+std::string case_content_hash(const Case& c) {
+  // nlohmann::json objects keep their keys sorted: dump() is canonical.
+  return fnv1a_hex(c.to_json().dump());
+}
+
+Study load_study(const fs::path& file) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(file.string() + ": " + std::string(e.description()),
+                     "study");
+  }
+  Study s;
+  s.file = file;
+  for (auto&& [k, v] : doc) {
+    static const std::set<std::string> tables = {"study", "axis", "report",
+                                                 "slurm"};
+    if (!tables.count(std::string(k.str())))
+      throw study_error(file, std::string(k.str()),
+                        "unknown table (study, axis, report, slurm)");
+  }
+  const auto* study = doc.get_as<toml::table>("study");
+  if (study == nullptr)
+    throw study_error(file, "study", "missing [study] table");
+  for (auto&& [k, v] : *study) {
+    static const std::set<std::string> known = {"base", "combine", "set"};
+    if (!known.count(std::string(k.str())))
+      throw study_error(file, "study." + std::string(k.str()),
+                        "unknown field (base, combine, set)");
+  }
+  const auto* base = study->get_as<std::string>("base");
+  if (base == nullptr)
+    throw study_error(file, "study.base", "missing (the base case file)");
+  s.base = file.parent_path() / **base;
+  if (!fs::exists(s.base))
+    throw study_error(
+        file, "study.base",
+        "\"" + **base + "\": no such file (" + s.base.string() + ")");
+  const std::string combine = study->get_as<std::string>("combine")
+                                  ? **study->get_as<std::string>("combine")
+                                  : "product";
+  if (combine != "product" && combine != "zip")
+    throw study_error(file, "study.combine",
+                      "\"" + combine + "\": must be one of product | zip");
+  s.zip = combine == "zip";
+  if (const auto* set = study->get_as<toml::array>("set"))
+    for (const toml::node& n : *set) {
+      if (!n.is_string())
+        throw study_error(file, "study.set",
+                          "entries must be strings \"key.path=value\"");
+      s.fixed.push_back(**n.as_string());
+    }
+  if (const auto* axes = doc.get_as<toml::array>("axis")) {
+    int index = 0;
+    for (const toml::node& n : *axes) {
+      if (!n.is_table()) throw study_error(file, "axis", "use [[axis]] tables");
+      s.axes.push_back(read_axis(file, *n.as_table(), index++));
+    }
+  }
+  std::set<std::string> keys;
+  for (const StudyAxis& a : s.axes)
+    if (!keys.insert(a.key).second)
+      throw study_error(file, "axis", a.key + " is given twice");
+  if (const auto* r = doc.get_as<toml::table>("report")) {
+    if (const auto* x = r->get_as<std::string>("x")) s.report.x = {**x};
+    if (const auto* xs = r->get_as<toml::array>("x"))
+      for (const toml::node& n : *xs)
+        if (n.is_string()) s.report.x.push_back(**n.as_string());
+    if (const auto* g = r->get_as<std::string>("group")) s.report.group = **g;
+    if (const auto* y = r->get_as<toml::array>("y"))
+      for (const toml::node& n : *y)
+        if (n.is_string()) s.report.y.push_back(**n.as_string());
+    // x is an axis or a summary field (e.g. void_ratio_initial); the
+    // group is an axis.
+    if (!s.report.group.empty() && !keys.count(s.report.group))
+      throw study_error(file, "report.group",
+                        s.report.group + " is not an axis of the study");
+    for (const auto& [k, v] : *r) {
+      static const std::set<std::string> known = {"x", "y", "group"};
+      if (!known.count(std::string(k.str())))
+        throw study_error(file, "report." + std::string(k.str()),
+                          "unknown field (x, y, group)");
+    }
+    if (!s.report.x.empty() && s.report.y.empty())
+      throw study_error(file, "report.y", "name at least one summary field");
+  }
+  if (const auto* sl = doc.get_as<toml::table>("slurm")) {
+    if (const auto* v = sl->get_as<std::string>("time")) s.slurm.time = **v;
+    if (const auto* v = sl->get_as<std::string>("mem")) s.slurm.mem = **v;
+    if (const auto* v = sl->get_as<std::string>("partition"))
+      s.slurm.partition = **v;
+    if (const auto* v = sl->get_as<std::int64_t>("cpus_per_task"))
+      s.slurm.cpus_per_task = static_cast<int>(**v);
+    if (const auto* v = sl->get_as<std::int64_t>("tasks"))
+      s.slurm.tasks = static_cast<int>(**v);
+    if (s.slurm.cpus_per_task < 1)
+      throw study_error(file, "slurm.cpus_per_task", "must be >= 1");
+    if (s.slurm.tasks < 0)
+      throw study_error(file, "slurm.tasks", "must be >= 0 (0: one per case)");
+  }
+
+  // Expansion: product (first axis slowest) or zip.
+  std::vector<std::vector<std::size_t>> points;
+  if (s.axes.empty()) {
+    points.push_back({});
+  } else if (s.zip) {
+    const std::size_t n = s.axes[0].values.size();
+    for (const StudyAxis& a : s.axes)
+      if (a.values.size() != n)
+        throw study_error(file, "axis",
+                          "zip axes need equal lengths (" + s.axes[0].key +
+                              " has " + std::to_string(n) + ", " + a.key +
+                              " has " + std::to_string(a.values.size()) + ")");
+    for (std::size_t k = 0; k < n; ++k)
+      points.push_back(std::vector<std::size_t>(s.axes.size(), k));
+  } else {
+    std::vector<std::size_t> at(s.axes.size(), 0);
+    while (true) {
+      points.push_back(at);
+      std::size_t d = s.axes.size();
+      while (d > 0 && ++at[d - 1] == s.axes[d - 1].values.size()) at[--d] = 0;
+      if (d == 0) break;
+    }
+  }
+  std::set<std::string> hashes;
+  for (const std::vector<std::size_t>& p : points) {
+    StudyCase sc;
+    std::vector<std::string> overrides = s.fixed;
+    for (std::size_t a = 0; a < s.axes.size(); ++a) {
+      sc.values.push_back(s.axes[a].values[p[a]]);
+      overrides.push_back(s.axes[a].key + "=" + sc.values.back());
+    }
+    try {
+      sc.resolved = load_case_file(s.base, overrides);
+    } catch (const InputError& e) {
+      std::string point;
+      for (std::size_t a = 0; a < s.axes.size(); ++a)
+        point += (a ? ", " : "") + s.axes[a].key + " = " + sc.values[a];
+      throw InputError(file.string() + ": case (" + point + "): " + e.what(),
+                       e.key());
+    }
+    sc.hash = case_content_hash(sc.resolved);
+    if (!hashes.insert(sc.hash).second)
+      throw study_error(
+          file, "axis",
+          "two axis points give the same case (hash " + sc.hash + ")");
+    sc.expected_cost = expected_cost(sc.resolved);
+    s.cases.push_back(std::move(sc));
+  }
+  return s;
+}
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &s.index, &s.count, &tail) != 2 ||
+      s.count < 1 || s.index < 0 || s.index >= s.count)
+    throw InputError("--shard " + text + ": must be i/n with 0 <= i < n",
+                     "shard");
+  return s;
+}
+
+std::vector<std::size_t> shard_cases(std::size_t cases, const Shard& shard) {
+  std::vector<std::size_t> out;
+  for (std::size_t k = static_cast<std::size_t>(shard.index); k < cases;
+       k += static_cast<std::size_t>(shard.count))
+    out.push_back(k);
+  return out;
+}
+
+double expected_cost(const Case& c) {
+  const std::string& kind = c.get_string("scene.kind");
+  auto wall = [&] {
+    const double H = static_cast<double>(c.get_int("wall.height_particles"));
+    const double w = c.get_double("wall.width_ratio");
+    const double travel =
+        c.get_double("wall.travel") * w * H * c.get_double("particles.size");
+    return H * H * w * travel / c.get_double("wall.velocity");
+  };
+  auto biaxial = [&] {
+    const double w = static_cast<double>(c.get_int("biaxial.width_particles"));
+    return 2 * w * w * c.get_double("biaxial.axial_strain_limit") * 2 * w *
+           c.get_double("particles.size") /
+           c.get_double("biaxial.platen_velocity");
+  };
+  if (kind == "wall") return wall();
+  if (kind == "biaxial") return biaxial();
+  if (kind == "compare") {
+    const double configurations =
+        (c.get_doubles("compare.wall_frictions").size() + 1.0) *
+        (c.get_string("compare.conditions") == "both" ? 2.0 : 1.0);
+    return wall() * static_cast<double>(c.get_int("compare.seeds")) *
+               configurations +
+           biaxial();
+  }
+  if (kind == "dlo-wall")
+    return std::pow(static_cast<double>(c.get_int("dlo.nodes")), 1.5);
+  return static_cast<double>(c.get_int("packing.count"));
+}
+
+}  // namespace rampart::compare

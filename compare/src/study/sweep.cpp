@@ -1,0 +1,376 @@
+#include "rampart/compare/study/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "core/csv_text.hpp"
+#include "rampart/base/version.hpp"
+#include "rampart/compare/biaxial/biaxial_study.hpp"
+#include "rampart/compare/core/worker_pool.hpp"
+#include "rampart/compare/pipeline/compare_job.hpp"
+#include "rampart/compare/pipeline/run_scene.hpp"
+#include "study/study_report.hpp"
+
+namespace rampart::compare {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Wall-clock fields vary from run to run; they go to timings.csv.
+bool is_timing(const std::string& name) {
+  const std::string last = name.substr(name.rfind('.') + 1);
+  return last.find("seconds") != std::string::npos || last == "ms_per_step";
+}
+
+// Scalar fields of a summary by dotted name (arrays and the embedded case
+// left out); strings naming a place under the study folder made relative,
+// so the table does not depend on where the study ran.
+void flatten(const json& j, const std::string& prefix, const std::string& out,
+             std::map<std::string, std::string>* fields) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string name =
+        prefix.empty() ? it.key() : prefix + "." + it.key();
+    const json& v = it.value();
+    if (it.key() == "case" && prefix.empty()) continue;
+    if (v.is_object()) {
+      flatten(v, name, out, fields);
+    } else if (v.is_number()) {
+      (*fields)[name] = format_number(v.get<double>());
+    } else if (v.is_boolean()) {
+      (*fields)[name] = v.get<bool>() ? "true" : "false";
+    } else if (v.is_string()) {
+      std::string s = v.get<std::string>();
+      if (!out.empty() && s.rfind(out, 0) == 0) s = s.substr(out.size());
+      (*fields)[name] = s;
+    } else if (v.is_null()) {
+      (*fields)[name] = "";
+    }
+  }
+}
+
+const char* state_name(RunState s) {
+  switch (s) {
+    case RunState::kDone:
+      return "done";
+    case RunState::kFailed:
+      return "failed";
+    default:
+      return "missing";
+  }
+}
+
+std::string duration_text(double s) {
+  char buf[32];
+  if (s < 90)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400)
+    std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+// The cases a sweep covers: `subset`, or every case.
+std::vector<std::size_t> case_indices(
+    const Study& study, const std::optional<std::vector<std::size_t>>& subset) {
+  if (subset) return *subset;
+  std::vector<std::size_t> all(study.cases.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  return all;
+}
+
+}  // namespace
+
+fs::path run_dir(const fs::path& out, const StudyCase& c) {
+  return out / "runs" / c.hash;
+}
+
+RunState run_state(const fs::path& out, const StudyCase& c) {
+  const auto record = read_json_file(run_dir(out, c) / "run.json");
+  if (!record || record->value("hash", "") != c.hash) return RunState::kMissing;
+  const std::string status = record->value("status", "");
+  if (status == "failed") return RunState::kFailed;
+  if (status == "done" && read_json_file(run_dir(out, c) / "summary.json"))
+    return RunState::kDone;
+  return RunState::kMissing;
+}
+
+std::vector<std::size_t> pending_cases(
+    const Study& study, const fs::path& out, bool retry_failed,
+    const std::optional<std::vector<std::size_t>>& subset) {
+  std::vector<std::size_t> out_list;
+  for (std::size_t k : case_indices(study, subset)) {
+    const RunState s = run_state(out, study.cases[k]);
+    if (s == RunState::kMissing || (s == RunState::kFailed && retry_failed))
+      out_list.push_back(k);
+  }
+  std::stable_sort(
+      out_list.begin(), out_list.end(), [&](std::size_t a, std::size_t b) {
+        return study.cases[a].expected_cost > study.cases[b].expected_cost;
+      });
+  return out_list;
+}
+
+void run_study_case(const StudyCase& c, const fs::path& out) {
+  const fs::path dir = run_dir(out, c);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fs::create_directories(dir);
+  // The scene's progress lines would interleave with the other workers'.
+  if (std::freopen((dir / "run.log").c_str(), "w", stderr) == nullptr)
+    throw OutputError((dir / "run.log").string() + ": cannot write");
+  const auto start = std::chrono::steady_clock::now();
+  if (c.resolved.get_string("scene.kind") == "compare") {
+    // One process per run (the sweep's workers are the parallelism), and
+    // one biaxial cache for the whole study.
+    CompareRunOptions o;
+    o.jobs = 1;
+    o.cache = out / "cache";
+    (void)run_compare_job(c.resolved, dir, o);
+  } else {
+    (void)run_scene(c.resolved, dir);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  write_json_atomic(dir / "timing.json", {{"seconds", seconds}});
+}
+
+int next_attempt(const fs::path& out, const StudyCase& c) {
+  const auto record = read_json_file(run_dir(out, c) / "run.json");
+  if (!record || record->value("hash", "") != c.hash) return 1;
+  return record->value("attempt", 1) + 1;
+}
+
+void record_run(const fs::path& out, const StudyCase& c, int exit_code,
+                const std::string& message, int attempt) {
+  const fs::path dir = run_dir(out, c);
+  fs::create_directories(dir);
+  const auto timing = read_json_file(dir / "timing.json");
+  const double seconds = timing ? timing->value("seconds", NAN) : NAN;
+  json r = {
+      {"hash", c.hash},         {"status", exit_code == 0 ? "done" : "failed"},
+      {"exit_code", exit_code}, {"message", message},
+      {"attempt", attempt},     {"rampart_version", kVersion}};
+  if (std::isfinite(seconds)) r["seconds"] = seconds;
+  write_json_atomic(dir / "run.json", r);
+}
+
+json run_sweep(const Study& study, const fs::path& out,
+               const SweepOptions& options) {
+  prepare_output_dir(out);
+  std::optional<std::vector<std::size_t>> subset;
+  if (options.shard) subset = shard_cases(study.cases.size(), *options.shard);
+  const std::vector<std::size_t> todo =
+      pending_cases(study, out, options.retry_failed, subset);
+  const std::size_t total = subset ? subset->size() : study.cases.size();
+  // "done" counts every case that has ended, failures included; the
+  // failures kept from an earlier sweep are among them.
+  std::size_t done = total - todo.size(), failed = 0, ran = 0;
+  if (!options.retry_failed)
+    for (std::size_t k : case_indices(study, subset))
+      failed += run_state(out, study.cases[k]) == RunState::kFailed;
+  double cost_todo = 0, cost_done = 0;
+  for (std::size_t k : todo) cost_todo += study.cases[k].expected_cost;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::function<void()>> tasks;
+  std::vector<int> attempts;
+  for (std::size_t k : todo) {
+    attempts.push_back(next_attempt(out, study.cases[k]));
+    tasks.push_back([&, k] { run_study_case(study.cases[k], out); });
+  }
+  auto progress = [&] {
+    if (options.quiet) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
+    std::string left = "";
+    if (cost_done > 0 && cost_todo > cost_done)
+      left = ", ~" +
+             duration_text(elapsed * (cost_todo - cost_done) / cost_done) +
+             " left";
+    std::fprintf(stderr, "rampart: sweep %zu/%zu done, %zu failed%s\n", done,
+                 total, failed, left.c_str());
+  };
+  progress();
+  std::size_t not_started = 0;
+  TaskGate gate = nullptr;
+  if (options.may_start)
+    gate = [&](std::size_t t) {
+      const StudyCase& c = study.cases[todo[t]];
+      if (options.may_start(c)) return true;
+      ++not_started;
+      cost_todo -= c.expected_cost;
+      return false;
+    };
+  (void)run_in_processes(
+      tasks, options.jobs,
+      [&](std::size_t t, const TaskOutcome& o) {
+        const StudyCase& c = study.cases[todo[t]];
+        record_run(out, c, o.exit_code, o.message, attempts[t]);
+        ++done;
+        ++ran;
+        if (o.exit_code != 0) ++failed;
+        cost_done += c.expected_cost;
+        progress();
+      },
+      gate);
+  json summary = {{"cases", total},
+                  {"ran", ran},
+                  {"done", done - failed},
+                  {"failed", failed},
+                  {"not_started", not_started}};
+  if (!options.shard && options.collect) (void)collect_study(study, out);
+  return summary;
+}
+
+json collect_study(const Study& study, const fs::path& out) {
+  prepare_output_dir(out);
+  const std::string prefix =
+      fs::absolute(out).lexically_normal().string() + "/";
+  std::vector<std::map<std::string, std::string>> rows;
+  std::vector<RunState> states;
+  std::set<std::string> names, timing_names;
+  for (const StudyCase& c : study.cases) {
+    const RunState s = run_state(out, c);
+    states.push_back(s);
+    std::map<std::string, std::string> f;
+    if (s == RunState::kDone) {
+      const json summary = *read_json_file(run_dir(out, c) / "summary.json");
+      flatten(summary, "", prefix, &f);
+    }
+    for (const auto& [k, v] : f)
+      (is_timing(k) ? timing_names : names).insert(k);
+    rows.push_back(std::move(f));
+  }
+  std::vector<std::string> header = {"hash"};
+  for (const StudyAxis& a : study.axes) header.push_back(a.key);
+  for (const char* h : {"status", "exit_code", "error"}) header.push_back(h);
+  for (const std::string& n : names) header.push_back(n);
+  std::string csv = csv_line(header);
+  std::vector<std::string> th = {"hash", "status", "run_seconds"};
+  for (const std::string& n : timing_names) th.push_back(n);
+  std::string timings = csv_line(th);
+  std::size_t n_done = 0, n_failed = 0, n_missing = 0;
+  for (std::size_t k = 0; k < study.cases.size(); ++k) {
+    const StudyCase& c = study.cases[k];
+    const auto record = read_json_file(run_dir(out, c) / "run.json");
+    std::vector<std::string> cells = {c.hash};
+    for (const std::string& v : c.values) cells.push_back(v);
+    cells.push_back(state_name(states[k]));
+    const bool recorded = states[k] != RunState::kMissing && record;
+    cells.push_back(recorded ? std::to_string(record->value("exit_code", 0))
+                             : "");
+    cells.push_back(
+        states[k] == RunState::kFailed ? record->value("message", "") : "");
+    for (const std::string& n : names) {
+      const auto it = rows[k].find(n);
+      cells.push_back(it == rows[k].end() ? "" : it->second);
+    }
+    csv += csv_line(cells);
+    std::vector<std::string> tc = {c.hash, state_name(states[k]),
+                                   recorded && record->contains("seconds")
+                                       ? format_number((*record)["seconds"])
+                                       : ""};
+    for (const std::string& n : timing_names) {
+      const auto it = rows[k].find(n);
+      tc.push_back(it == rows[k].end() ? "" : it->second);
+    }
+    timings += csv_line(tc);
+    n_done += states[k] == RunState::kDone;
+    n_failed += states[k] == RunState::kFailed;
+    n_missing += states[k] == RunState::kMissing;
+  }
+  write_file_atomic(out / "study.csv", csv);
+  write_file_atomic(out / "timings.csv", timings);
+
+  json summary = {{"study", study.file.string()},
+                  {"cases", study.cases.size()},
+                  {"done", n_done},
+                  {"failed", n_failed},
+                  {"missing", n_missing},
+                  {"rampart_version", kVersion}};
+  std::vector<NamedPlot> extra;
+  // A biaxial study: the small-strain fits over its finished runs.
+  if (!study.cases.empty() &&
+      study.cases[0].resolved.get_string("scene.kind") == "biaxial" &&
+      n_done > 0) {
+    // A small-strain run without a positive G0 (a sample that gave way
+    // within the first 0.002 %) has no stiffness to fit: left out, named.
+    std::vector<fs::path> done;
+    json excluded = json::array();
+    for (std::size_t k = 0; k < study.cases.size(); ++k) {
+      if (states[k] != RunState::kDone) continue;
+      const auto g0 = rows[k].find("G0");
+      const auto protocol = rows[k].find("protocol");
+      if (protocol != rows[k].end() && protocol->second == "small-strain" &&
+          g0 != rows[k].end() &&
+          !(std::strtod(g0->second.c_str(), nullptr) > 0)) {
+        excluded.push_back({{"hash", study.cases[k].hash},
+                            {"reason", "G0 = " + g0->second + " <= 0"}});
+        continue;
+      }
+      done.push_back(run_dir(out, study.cases[k]));
+    }
+    summary["biaxial_excluded"] = excluded;
+    try {
+      const json b = run_biaxial_study(done, out / "biaxial");
+      summary["biaxial_study"] = "biaxial/summary.json";
+      if (const auto fits = read_json_file(out / "biaxial" / "fits.json"))
+        extra = small_strain_fit_plots(study, rows, (*fits)["all"]);
+    } catch (const std::exception& e) {
+      summary["biaxial_study_error"] = e.what();
+    }
+  }
+  summary["figures"] = write_study_report(
+      study, rows,
+      std::to_string(study.cases.size()) + " cases: " + std::to_string(n_done) +
+          " done, " + std::to_string(n_failed) + " failed, " +
+          std::to_string(n_missing) + " not run.",
+      extra, out);
+  write_json_atomic(out / "summary.json", summary);
+  return summary;
+}
+
+std::string slurm_script(const Study& study, const fs::path& study_file,
+                         const fs::path& out, const fs::path& rampart_binary) {
+  const std::size_t cases = study.cases.size();
+  const std::size_t n =
+      study.slurm.tasks > 0
+          ? std::min<std::size_t>(cases,
+                                  static_cast<std::size_t>(study.slurm.tasks))
+          : cases;
+  const fs::path abs_out = fs::absolute(out).lexically_normal();
+  std::string s = "#!/bin/bash\n";
+  s += "# rampart sweep as a Slurm job array: task i of " + std::to_string(n) +
+       " runs shard i/" + std::to_string(n) + " of the study's " +
+       std::to_string(cases) +
+       " cases. Assemble the study afterwards with\n#   " +
+       rampart_binary.string() + " sweep " +
+       fs::absolute(study_file).lexically_normal().string() +
+       " --collect --out " + abs_out.string() + "\n";
+  s += "#SBATCH --job-name=rampart-" + study_file.stem().string() + "\n";
+  s += "#SBATCH --array=0-" + std::to_string(n == 0 ? 0 : n - 1) + "\n";
+  s += "#SBATCH --ntasks=1\n";
+  s += "#SBATCH --cpus-per-task=" + std::to_string(study.slurm.cpus_per_task) +
+       "\n";
+  s += "#SBATCH --mem=" + study.slurm.mem + "\n";
+  s += "#SBATCH --time=" + study.slurm.time + "\n";
+  if (!study.slurm.partition.empty())
+    s += "#SBATCH --partition=" + study.slurm.partition + "\n";
+  s += "#SBATCH --output=" + (abs_out / "slurm" / "%A_%a.out").string() + "\n";
+  s += "exec " + fs::absolute(rampart_binary).lexically_normal().string() +
+       " sweep " + fs::absolute(study_file).lexically_normal().string() +
+       " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(n) + "\" --jobs " +
+       std::to_string(study.slurm.cpus_per_task) + " --out " +
+       abs_out.string() + "\n";
+  return s;
+}
+
+}  // namespace rampart::compare
