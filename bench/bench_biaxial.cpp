@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
               "phi_peak", "phi_crit", "G0_Pa", "end");
   dem::BiaxialSceneOptions small = o;
   small.biaxial.protocol = dem::BiaxialProtocol::kSmallStrain;
-  small.biaxial.platen_friction = 1.0;  // methods §3.4, small-strain study
+  small.biaxial.platen_friction = 1.0;  // small-strain study, Li (2020) ch. 6
   row("small-strain", dem::run_biaxial_scene(small));
   if (strength) row("strength", dem::run_biaxial_scene(o));
   return 0;

@@ -119,7 +119,7 @@ Timings time_modes(const packing::ParticleList& list, int warmup, int blocks,
 
 int main(int argc, char** argv) {
   int max_particles = 10000, blocks = 9, block = 20, warmup = 100;
-  // --full-wall: the full-size passive wall of methods §3.5 (the scene's
+  // --full-wall: the full-size passive wall of Li (2020), ch. 7 (the scene's
   // defaults: dodecagons, condition B, H = 20 sizes, W = 4 H, travel to
   // d/H = 1), timed once; about half an hour.
   for (int i = 1; i < argc; ++i)

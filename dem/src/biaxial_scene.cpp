@@ -18,7 +18,7 @@ using wall_detail::bounding_radius;
 constexpr double kSolidFraction = 0.8;  // assumed for the particle count
 constexpr double kCountMargin = 1.05;
 constexpr double kTrimSizes = 1.5;
-constexpr double kStrengthVelocity = 0.005;      // m/s (methods §3.4)
+constexpr double kStrengthVelocity = 0.005;      // m/s (Li 2020, ch. 5)
 constexpr double kSmallStrainVelocity = 0.0005;  // m/s
 // The rays span this many container widths either side of the sample, so
 // a bulging sample stays inside them.

@@ -281,7 +281,7 @@ RunStatus WallScene::deposit() {
   DepositionOptions o;
   o.container.width = W_;
   o.container.base_friction = options_.particles.friction;
-  o.container.wall_friction = 0.0;  // the wall frictionless (methods §3.5)
+  o.container.wall_friction = 0.0;  // the wall frictionless (Li 2020, ch. 7)
   o.density = options_.particles.density;
   o.friction = options_.dem.deposition_friction;
   o.seed = options_.seed;

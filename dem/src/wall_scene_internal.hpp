@@ -18,7 +18,7 @@ inline constexpr double kWallClearance = 0.005;
 // Solid fraction assumed for the particle count of the deposition.
 inline constexpr double kSolidFraction = 0.8;
 inline constexpr double kCountMargin = 1.05;
-// Zone next to the wall (particle sizes) and its rays (methods §3.5).
+// Zone next to the wall (particle sizes) and its rays (Li 2020, ch. 7).
 inline constexpr double kZoneSizes = 4.0;
 inline constexpr int kZoneRays = 15;
 inline constexpr double kGlobalRaysPerSize = 3.0;

@@ -1,4 +1,4 @@
-// The Delaunay volumetric strain of a snapshot (methods §3.6) against
+// The Delaunay volumetric strain of a snapshot (Li 2020, ch. 7) against
 // exact linear velocity fields, and the maps drawn from a snapshot.
 #include <gtest/gtest.h>
 

@@ -196,7 +196,7 @@ TEST(Biaxial, DenseSamplePeaksThenSoftensAndDilatesLooseContracts) {
   const BiaxialResult loose = run_biaxial_scene(small_sample(1.0));
   print("loose", loose);
   ASSERT_EQ(loose.status.kind, Termination::kCompleted) << loose.status.message;
-  // Deposition friction sets the density (methods §3.3).
+  // Deposition friction sets the density (Li 2020, ch. 5).
   EXPECT_LT(dense.summary.void_ratio_initial, loose.summary.void_ratio_initial);
   // Dense: an early peak, 2 deg above the mean of the last third (a
   // 200-particle sample fluctuates by ~2 deg from row to row), and net
@@ -210,7 +210,7 @@ TEST(Biaxial, DenseSamplePeaksThenSoftensAndDilatesLooseContracts) {
     if (r.strain.axial <= 0.03)
       loose_ev_max = std::max(loose_ev_max, r.strain.volumetric);
   EXPECT_GT(loose_ev_max, 0.002);
-  // Both stay quasi-static (methods §3.4: I well below 1e-3).
+  // Both stay quasi-static (Li 2020, eq 5.2: I well below 1e-3).
   for (const BiaxialRow& r : dense.rows) {
     EXPECT_EQ(r.strain.volumetric, r.strain.axial + r.strain.lateral);
     EXPECT_LT(r.inertial_number, 1e-3);
@@ -233,7 +233,7 @@ TEST(Biaxial, SmallStrainProtocolGivesAPositiveG0AndSameSeedSameHash) {
   EXPECT_GE(a.rows.back().strain.deviatoric, 2e-5 - 1e-12);
   EXPECT_GT(a.summary.G0, 0.0);
   EXPECT_TRUE(std::isfinite(a.summary.G0));
-  EXPECT_LT(a.rows.back().inertial_number, 1e-4);  // methods §3.4
+  EXPECT_LT(a.rows.back().inertial_number, 1e-4);  // Li (2020), eq 5.2
   const BiaxialResult b = run_biaxial_scene(o);
   EXPECT_EQ(a.final_hash, b.final_hash);
   EXPECT_EQ(a.summary.G0, b.summary.G0);

@@ -1,4 +1,4 @@
-// Preparing assemblies: deposition, trim and ramps (methods §3.3), and an
+// Preparing assemblies: deposition, trim and ramps (Li 2020, ch. 5), and an
 // in-situ skin-shrunk Voronoi packing placed at rest.
 // Scenes are small so the whole dem suite runs in about a second; every
 // tolerance says why it is what it is.
@@ -55,7 +55,7 @@ TEST(Deposition, SettlesTrimsAndRampsGravity) {
 }
 
 TEST(Deposition, MethodsDefaultsSettleUnderLowGravity) {
-  // §3.3 as specified: gravity 0.1 m/s2, drop region from 10 particle
+  // As in Li (2020), ch. 5: gravity 0.1 m/s2, drop region from 10 particle
   // sizes up, deposition friction 0.1. 80 dodecagons in a 10 m box.
   World world;  // WorldOptions defaults: gravity 0.1
   DepositionOptions d;

@@ -114,7 +114,7 @@ inline DepositionOptions small_deposition(std::uint64_t seed,
   d.container.wall_friction = 0.0;
   d.seed = seed;
   d.friction = kMu;
-  d.drop_clearance = 2.0;  // short fall: a small test scene, not §3.3's 10
+  d.drop_clearance = 2.0;  // a short fall for a small scene (Li 2020: 10)
   d.max_steps = 3000;
   return d;
 }

@@ -1,4 +1,4 @@
-// The retaining-wall scene (methods §3.5) on small backfills: a passive
+// The retaining-wall scene (Li 2020, ch. 7) on small backfills: a passive
 // and an active smooth wall of dodecagons, the measurement identities
 // (eq 7.7, the wall force from the contact record), invalid options and
 // determinism. Scenes are a few hundred particles so the file runs in

@@ -1,6 +1,6 @@
 // Golden table of linear programs with known answers, shared by the tests
-// of every LP backend (design.md §3: one table, each entry with its
-// tolerance and source).
+// of every LP backend (docs/architecture.md, conventions: one table, each
+// entry with its tolerance and source).
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// DLO of walls and footings against exact and bounding solutions
-// (methods §4 and §5). Golden tables list each case with its tolerance and
+// DLO of walls and footings (Smith & Gilbert 2007) against exact and
+// bounding solutions. Golden tables list each case with its tolerance and
 // source.
 #include <gtest/gtest.h>
 
@@ -96,7 +96,7 @@ TEST(DloWall, SmoothWallGivesRankine) {
 }
 
 // Rough walls: the DLO value bounds the truth from the kinematic side, the
-// Lancellotta value from the static side (methods §5).
+// Lancellotta value from the static side (Lancellotta 2002).
 TEST(DloWall, RoughWallsRespectTheLancellottaBounds) {
   for (double ratio : {1.0 / 3.0, 2.0 / 3.0, 1.0}) {
     const double phi = 30.0, delta = ratio * phi;

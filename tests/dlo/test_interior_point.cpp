@@ -182,8 +182,8 @@ TEST(InteriorPoint, GoldenTable) {
 }
 
 TEST(InteriorPoint, LargeRandomLp) {
-  // Timing is reported, not asserted (design.md §3: benchmarks apart from
-  // tests).
+  // Timing is reported, not asserted (docs/architecture.md, conventions:
+  // benchmarks apart from tests).
   const GoldenLp g = random_lp_with_known_optimum(3000, 20000, 0.0001, 7, 50);
   const LpSolution s = solve(g.model);
   std::printf("  3000 x 20000 (%zu nonzeros): %d iterations, %.2f s, %s\n",

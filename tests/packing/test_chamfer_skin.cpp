@@ -1,4 +1,4 @@
-// Chamfer voids and skin shrink (methods §2.2 steps 4 and 5).
+// Chamfer voids and skin shrink (Li 2020, ch. 4).
 #include <gtest/gtest.h>
 
 #include <cmath>

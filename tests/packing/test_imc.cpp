@@ -1,4 +1,4 @@
-// Inverse Monte-Carlo targeting (methods §2.3).
+// Inverse Monte-Carlo targeting (Li 2020, ch. 4).
 #include <gtest/gtest.h>
 
 #include "dynamic_delaunay.hpp"

@@ -1,4 +1,4 @@
-// Seed generators: counts, placement, reproducibility (methods §2.1).
+// Seed generators: counts, placement, reproducibility (Li 2020, ch. 4).
 #include <gtest/gtest.h>
 
 #include "rampart/packing/seeds.hpp"

@@ -1,4 +1,4 @@
-// Particle shapes (methods §2.4) and descriptors (methods §2.5), against
+// Particle shapes and descriptors (Li 2020, chs 4-5), against
 // exact values.
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 using namespace rampart::packing;
 
-// Golden table: regular n-gons have circularity cos(pi/n) (methods §2.5),
+// Golden table: regular n-gons have circularity cos(pi/n),
 // min Feret = 2 * apothem for even n and apothem + circumradius for odd n.
 TEST(Descriptors, RegularPolygonCircularityIsCosPiOverN) {
   for (int n = 3; n <= 24; ++n) {

@@ -1,4 +1,4 @@
-// Confined Voronoi tessellation (methods §2.2).
+// Confined Voronoi tessellation (Li 2020, ch. 4).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,7 +96,7 @@ TEST(Voronoi, AdjacencyIsSymmetricAndMatchesSharedEdges) {
 }
 
 // Low-discrepancy and stratified seeds give more even cells than
-// independent uniform seeds (methods §2.1).
+// independent uniform seeds (Li 2020, ch. 4).
 TEST(Voronoi, HaltonAndGridAreNarrowerThanUniform) {
   SeedOptions o;
   o.count = 3000;

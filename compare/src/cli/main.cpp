@@ -1,4 +1,4 @@
-// The rampart command line (design.md §4): subcommands over the library
+// The rampart command line (docs/user-guide.md): subcommands over the library
 // modules, exit codes 0 / 1 / 2 (invalid input) / 3 (failed solve).
 #include <CLI/CLI.hpp>
 #include <cstdio>

@@ -194,7 +194,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
   if (!r.summary.quasi_static)
     std::fprintf(stderr,
                  "rampart: warning: the wall's inertial number %.2g is above "
-                 "the quasi-static limit 1e-3 (methods 3.4): K includes "
+                 "the quasi-static limit 1e-3 (Li 2020, eq 5.2): K includes "
                  "inertia; a slower wall.velocity or a taller backfill "
                  "lowers it\n",
                  r.summary.inertial_number);

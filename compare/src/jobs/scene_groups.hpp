@@ -16,7 +16,7 @@ namespace rampart::compare {
 void read_scene_groups(const Case& c, dem::SceneParticles* particles,
                        dem::ScenePacking* packing, dem::SceneDem* dem);
 
-// Progress on stderr (design.md §4): a bar redrawn in place on a
+// Progress on stderr (docs/user-guide.md): a bar redrawn in place on a
 // terminal, else a plain line every 10 % of the run. `detail` is the
 // scene's own part ("d/H 0.0123  K 2.31").
 class ProgressLine {

@@ -1,4 +1,4 @@
-// What the biaxial test measures (methods §3.4, eqs 6.1-6.10) and the
+// What the biaxial test measures (Li 2020, ch. 6, eqs 6.1-6.10) and the
 // summary of a run: peak and critical-state friction, G0.
 //
 // Conventions: stresses and strains compression-positive; engineering
@@ -9,7 +9,7 @@
 // sin(phi_mob) = (s1 - s3) / (s1 + s3); q / p = 2 sin(phi_mob) with
 // p = s. The secant shear modulus G = (t - t0) / (gamma - gamma0) with
 // gamma = e1 - e3 = 2 et: for an isotropic linear-elastic plane-strain
-// sample G is its shear modulus. (methods.md writes t = s1 - s3 with
+// sample G is its shear modulus. (Li 2020 writes t = s1 - s3 with
 // dt = G d(et), which is 4 G for such a sample; see docs.)
 #pragma once
 

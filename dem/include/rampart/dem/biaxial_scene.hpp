@@ -1,4 +1,4 @@
-// The biaxial test (methods §3.3, §3.4): a sample between a fixed bottom
+// The biaxial test (Li 2020, ch. 5): a sample between a fixed bottom
 // platen and a servo-controlled top platen, held laterally by flexible
 // ray-cast membranes, confined to a target stress and then sheared at a
 // constant platen velocity.

@@ -44,7 +44,7 @@ struct BoxDef {
   bool fixed_rotation = false;        // kDynamic: e.g. a translating wall
   double gravity_scale = 1.0;         // kDynamic: 0 lets a wall float
   // A slow kinematic body can fall asleep with the soil it touches
-  // (methods §3.1); false keeps it, and its island, awake.
+  // (Box2D 2.4.1, b2Island::Solve); false keeps it, and its island, awake.
   bool allow_sleep = true;
 
   bool validate(std::string* why) const;

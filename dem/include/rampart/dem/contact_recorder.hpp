@@ -1,5 +1,5 @@
 // Contact forces per body pair, read by the World from Box2D's contacts
-// after a step (methods §3.1).//
+// after a step (docs/methods/dem.md, contact record).
 // Sign convention: for a pair (a, b) with a < b, `normal` is the unit
 // vector from a towards b, `normal_force` >= 0 is the compressive force
 // between them, `tangent_force` is the friction force along

@@ -1,4 +1,4 @@
-// Deposition (methods §3.3): particles dropped into a rectangular box and
+// Deposition (Li 2020, ch. 5): particles dropped into a rectangular box and
 // left to settle, and the trim of what lies above the container height.
 //
 // Stages: validate -> container (base and side walls) -> place the

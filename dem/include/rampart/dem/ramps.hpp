@@ -1,4 +1,4 @@
-// Gradual changes to a settled assembly (methods §3.3): friction from the
+// Gradual changes to a settled assembly (Li 2020, ch. 5): friction from the
 // deposition value to the testing value, gravity to zero, in steps with
 // solver steps in between so the sample is not disturbed.
 #pragma once

@@ -1,5 +1,5 @@
 // Option groups shared by the DEM scenes (wall, biaxial). Field names
-// follow the case-file keys (design.md §5): particles.size is
+// follow the case-file keys (docs/user-guide.md): particles.size is
 // `particles.size`, dem.dt is `dem.dt`, and so on.
 #pragma once
 

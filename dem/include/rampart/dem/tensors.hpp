@@ -1,4 +1,4 @@
-// Second-order tensors of granular micromechanics in 2D (methods §3.6):
+// Second-order tensors of granular micromechanics in 2D (Li 2020, ch. 5):
 // the fabric tensor of contact normals and principal values of a tensor.
 #pragma once
 

@@ -1,4 +1,4 @@
-// What the retaining-wall scene measures (methods §3.5): one row per output
+// What the retaining-wall scene measures (Li 2020, ch. 7): one row per output
 // interval of wall movement, the run's summary from those rows, and
 // snapshots of particles and contacts at chosen movements. Plain structs,
 // so writers (series.csv, summary.json) need nothing from Box2D or World.
@@ -94,7 +94,7 @@ struct WallSummary {
   double seconds = 0.0;      // wall clock of the run
   double ms_per_step = 0.0;  // seconds * 1000 / steps
   // The wall's inertial number (see WallRow) and whether it is below the
-  // quasi-static limit of methods §3.4, 1e-3.
+  // quasi-static limit of Li (2020), eq 5.2: 1e-3.
   double inertial_number = 0.0;
   bool quasi_static = true;
   // Stop-when-settled: whether the rule ended the run, and where.

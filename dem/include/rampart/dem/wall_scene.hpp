@@ -1,4 +1,4 @@
-// The retaining-wall scene (methods §3.5): a rigid vertical wall on the
+// The retaining-wall scene (Li 2020, ch. 7): a rigid vertical wall on the
 // left of a granular backfill, translated horizontally into it (passive)
 // or away from it (active), with P, T, H, e and K measured as it moves.
 //
@@ -59,7 +59,7 @@ const char* wall_condition_name(WallCondition c);  // "A" | "B"
 bool parse_wall_mode(const std::string& name, WallMode* mode);
 bool parse_wall_condition(const std::string& name, WallCondition* c);
 
-// Field names follow the case-file keys (design.md §5): options.wall.travel
+// Field names follow the case keys (docs/user-guide.md): options.wall.travel
 // is `wall.travel`, options.dem.dt is `dem.dt`, and so on.
 struct WallSceneOptions {
   std::uint64_t seed = 1;  // scene.seed: shapes and deposition derive from it
@@ -112,7 +112,7 @@ struct WallSceneOptions {
 };
 
 // A backfill given instead of generated shapes. Its particle size d is
-// the mean equivalent diameter sqrt(4 A / pi) (methods §1: the size of a
+// the mean equivalent diameter sqrt(4 A / pi) (Li 2020, ch. 4: the size of a
 // Voronoi cell). Deposited: the particle shapes are dropped like
 // generated ones (e.g. Voronoi particles); make as many as
 // wall_deposit_count asks for. In situ: the particles are placed where

@@ -1,4 +1,4 @@
-// Settings of a DEM world (methods §3.1-§3.2): the Box2D step parameters,
+// Settings of a DEM world (Li 2020, ch. 5): the Box2D step parameters,
 // the contact skin, and the blow-up guard.
 #pragma once
 
@@ -34,7 +34,7 @@ struct WorldOptions {
   double gravity = 0.1;         // m/s2, downwards; 0.1 deposition, 0 biaxial
   bool allow_sleeping = true;   // Box2D sleep (0.5 s below 0.01 m/s, 2 deg/s)
   // Time-of-impact sub-stepping: off, it costs ~50x in dense piles and
-  // reports sub-step impulses a second time (methods §3.1).
+  // reports sub-step impulses a second time (b2World::SolveTOI).
   bool continuous_physics = false;
   double skin = 0.001;          // m; polygon/edge radius, [0, 0.05]
   bool record_contacts = true;  // contacts() on; off: always empty

@@ -1,4 +1,4 @@
-// The retaining-wall scene of methods §3.5 as a rigid-block problem on an
+// The retaining-wall scene (Li 2020, ch. 7) as a rigid-block problem on an
 // in-situ packing: the packing's cells are the blocks, its domain the
 // backfill, with the same placement as the DEM scene (dem::WallBackfill):
 // the wall is the domain's left side, the base its bottom, a fixed right

@@ -1,4 +1,4 @@
-// Rigid-block limit analysis (methods §4, discrete form): rigid convex
+// Rigid-block limit analysis (discrete form; Li 2020, ch. 7): rigid convex
 // blocks in contact along straight interfaces, Mohr–Coulomb with a
 // tension cut-off at every interface, self-weight, and one load factor.
 //

@@ -1,4 +1,4 @@
-// Discontinuity layout optimisation of a Problem (methods §4).
+// Discontinuity layout optimisation of a Problem (Smith & Gilbert 2007).
 //
 // Stages: nodes -> potential discontinuities -> starting set (short lines
 // and every interface) -> assemble the kinematic LP -> solve -> (adaptive:

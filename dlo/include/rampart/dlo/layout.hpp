@@ -1,4 +1,4 @@
-// Nodes and potential discontinuities of a DLO problem (methods §4).
+// Nodes and potential discontinuities of a DLO problem (Smith & Gilbert 2007).
 //
 // Nodes are the points of a rectangular lattice (spacings dx, dy) that lie
 // in the domain; the domain's vertices must be lattice points, and the

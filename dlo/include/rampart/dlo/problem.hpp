@@ -1,7 +1,7 @@
 // The plane-strain limit-analysis problem DLO solves: a convex polygonal
 // soil domain whose boundary edges are free, fixed, symmetric or the
 // moving rigid block, a Mohr-Coulomb soil with unit weight, and an
-// optional surcharge on the free surface (methods §4).
+// optional surcharge on the free surface (Smith & Gilbert 2007).
 #pragma once
 
 #include <string>

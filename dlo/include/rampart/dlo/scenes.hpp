@@ -9,7 +9,7 @@ namespace rampart::dlo {
 
 enum class WallMode { kPassive, kActive };
 
-// A vertical wall on the left of a horizontal backfill (methods §3.5).
+// A vertical wall on the left of a horizontal backfill (Li 2020, ch. 7).
 // Condition A: the wall stands on the base. Condition B: the wall's base is
 // `raise` above the base, with soil under it and a fixed edge below it.
 struct WallOptions {

@@ -1,5 +1,5 @@
 // Chamfer ("cutting-edge") voids at the vertices of a tessellation
-// (methods §2.2 step 4).
+// (Li 2020, ch. 4).
 #pragma once
 
 #include <string>

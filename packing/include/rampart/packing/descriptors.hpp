@@ -1,4 +1,4 @@
-// Shape and size descriptors (methods §2.5).
+// Shape and size descriptors (Li 2020, ch. 4; grading eqs 5.3-5.4).
 #pragma once
 
 #include <vector>

@@ -1,5 +1,5 @@
 // Inverse Monte-Carlo targeting of a cell-descriptor distribution
-// (methods §2.3).
+// (Li 2020, ch. 4).
 //
 // Stages: triangulate the seeds -> histogram of the descriptor against the
 // target -> repeat { pick a seed from the most over-filled bin -> try

@@ -66,7 +66,7 @@ using ParticleList = std::vector<Particle>;
 ParticleList particles_from_cells(const Packing& packing);
 
 // Mean over the particles of the equivalent diameter sqrt(4 A / pi), the
-// size of an irregular particle (methods §1); 0 for an empty list.
+// size of an irregular particle (Li 2020, ch. 4); 0 for an empty list.
 double mean_equivalent_diameter(const ParticleList& particles);
 // Mean particle area, m2; 0 for an empty list.
 double mean_particle_area(const ParticleList& particles);

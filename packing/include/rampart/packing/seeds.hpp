@@ -1,4 +1,4 @@
-// Seed points for Voronoi tessellations (methods §2.1).
+// Seed points for Voronoi tessellations (Li 2020, ch. 4).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Regular and random particle shapes (methods §2.4). Sizes are
+// Regular and random particle shapes (Li 2020, ch. 5). Sizes are
 // bounding-circle diameters.
 #pragma once
 

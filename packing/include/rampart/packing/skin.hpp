@@ -1,4 +1,4 @@
-// Skin shrink (methods §2.2 step 5): an inward offset of every cell so
+// Skin shrink (Li 2020, ch. 4): an inward offset of every cell so
 // that Box2D polygons of that radius just touch.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Voronoi tessellation confined to a rectangle (methods §2.2).
+// Voronoi tessellation confined to a rectangle (Li 2020, ch. 4).
 //
 // Stages: check the seeds -> Delaunay of the seeds -> merge coincident
 // seeds -> mirror the seeds whose cells reach past an edge -> Delaunay of

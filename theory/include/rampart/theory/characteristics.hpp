@@ -1,7 +1,7 @@
 // Sokolovskii's method of characteristics for the earth pressure on a
 // vertical wall retaining a horizontal, weighty, cohesionless backfill
-// with wall friction delta (methods §5): the slip-line solution the source
-// used as the reference for both K_p and K_a.
+// with wall friction delta (Sokolovskii 1960): the slip-line solution that
+// Li (2020), ch. 7, uses as the reference for both K_p and K_a.
 //
 // Frame: wall face x = 0, backfill x > 0, surface y = 0, y downwards,
 // stresses compression-positive. With p = (sigma1 + sigma3) / 2 and psi the

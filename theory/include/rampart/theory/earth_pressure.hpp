@@ -1,5 +1,5 @@
 // Closed-form earth pressure coefficients for a vertical wall retaining a
-// horizontal cohesionless backfill (methods §5). Angles in degrees; every
+// horizontal cohesionless backfill (Li 2020, ch. 7). Angles in degrees; every
 // coefficient is the normal component, K = 2 P_n / (gamma H^2), so that it
 // compares directly with the DEM's eq 7.7 and the DLO's K.
 #pragma once

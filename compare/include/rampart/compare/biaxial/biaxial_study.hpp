@@ -1,7 +1,7 @@
 // A study over finished biaxial runs (each a folder written by `rampart dem
 // biaxial`): one table row per run, a shape-wise summary of the strength
 // and small-strain results, and the eq 6.11 / 6.12 stiffness fits over the
-// small-strain runs (methods §3.4).
+// small-strain runs (Li 2020, ch. 6).
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Small-strain stiffness regressions of methods §3.4, fitted to a set of
+// Small-strain stiffness regressions of Li (2020), ch. 6, fitted to a set of
 // biaxial runs by non-linear least squares (Levenberg–Marquardt):
 //
 //   eq 6.11  G0 = alpha (Mn - M0)^m sigma0^r        Mn mean coordination

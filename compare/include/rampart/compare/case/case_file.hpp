@@ -1,4 +1,4 @@
-// Case files (design.md section 5): TOML, every field optional, defaults and
+// Case files (docs/user-guide.md): TOML, every field optional, defaults and
 // rules from case_schema.hpp, `--set a.b=v` overrides applied after the
 // file. Any bad input is an InputError naming the key and the rule; a typo
 // never falls back to a default silently.

@@ -2,7 +2,7 @@
 // rule, doc with units) plus a short list of cross-field rules. The loader,
 // the resolved-case writer, the docs and the tests all iterate this table,
 // so a field added here is parsed, validated, defaulted and written with no
-// other change. Keys and defaults follow design.md section 5.
+// other change. docs/user-guide.md documents the keys.
 #pragma once
 
 #include <cstddef>

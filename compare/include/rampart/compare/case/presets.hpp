@@ -1,4 +1,4 @@
-// Speed-accuracy presets (design.md §5: `[dem] preset`, `[dlo] preset`):
+// Speed-accuracy presets (`[dem] preset`, `[dlo] preset`; docs/tradeoffs.md):
 // each names values for a few fields, used for every one of them the case
 // file and --set leave out. "balanced" is the schema's defaults; "fast"
 // halves the DEM's time resolution and iterations (a quarter of the DLO's

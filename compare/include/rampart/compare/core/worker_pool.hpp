@@ -1,7 +1,7 @@
 // Independent runs in parallel worker processes: each task runs in a
 // forked child (its own address space, so Box2D worlds and solver state
 // never meet), at most `jobs` at a time. A task reports through the files
-// it writes; its exit status is its error's exit code (design.md §4).
+// it writes; its exit status is its error's exit code (docs/user-guide.md).
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-// Field maps of a DEM wall snapshot (methods §3.6), drawn with cairo like
+// Field maps of a DEM wall snapshot (Li 2020, ch. 7), drawn with cairo like
 // the particle maps:
 //  - local void ratio on the snapshot's grid of cells (exact particle-cell
 //    intersection areas, computed by the DEM when it took the snapshot);

@@ -1,4 +1,4 @@
-// Particle maps of a DEM wall snapshot (methods §3.6), drawn with cairo:
+// Particle maps of a DEM wall snapshot (Li 2020, ch. 7), drawn with cairo:
 // every particle a disc of the mean size coloured by its accumulated
 // rotation (blue clockwise, red anticlockwise, full colour at the 95th
 // percentile of |rotation|), optional displacement arrows and normal
