@@ -99,3 +99,17 @@ add_test(NAME architecture.module_map_check_detects_violations
 set_tests_properties(architecture.module_map
                      architecture.module_map_check_detects_violations
                      PROPERTIES LABELS architecture)
+
+# Every reference can be followed: no file cites a document that is not in
+# the repository; and that the check rejects a tree that does.
+add_test(NAME architecture.references
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_references.cmake)
+add_test(NAME architecture.references_check_detects_outside_citations
+         COMMAND ${CMAKE_COMMAND}
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_references.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/reference_fixtures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_references_detects.cmake)
+set_tests_properties(architecture.references
+                     architecture.references_check_detects_outside_citations
+                     PROPERTIES LABELS architecture)
