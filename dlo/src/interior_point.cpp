@@ -350,12 +350,52 @@ class HomogeneousIpm {
   LpSolution run();
 
  private:
-  bool starting_point(std::string* why);
-  void residuals();
   struct Direction {
     std::vector<double> dx, dy, dz;
     double dtau = 0.0, dkappa = 0.0;
   };
+  // What the termination tests read of one iterate: the embedding's relative
+  // residuals divided by tau, and the two objectives c^T x and b^T y.
+  struct Progress {
+    double pres = 0.0, dres = 0.0, gap = 0.0, cx = 0.0, by = 0.0;
+  };
+  // The model's own matrix, and a candidate answer unscaled to the model
+  // (reused from one iteration's tests to the next), for the tests that
+  // measure on the original data.
+  struct ModelCheck {
+    Csc a;
+    std::vector<double> x, y, z;
+  };
+
+  // Set-up: pattern analysis, starting point, work vectors.
+  bool prepare(LpSolution* out);
+  bool starting_point(std::string* why);
+  void residuals();
+  Progress progress() const;
+
+  // Termination and certificate tests at the start of an iteration, in the
+  // order they are tried; each fills *out and returns true when the solve
+  // ends there.
+  bool terminated(int iteration, const Progress& p, ModelCheck* check,
+                  LpSolution* out);
+  bool non_finite(int iteration, const Progress& p, LpSolution* out) const;
+  bool optimal(ModelCheck* check, LpSolution* out) const;
+  bool infeasible(double by, ModelCheck* check, LpSolution* out) const;
+  bool unbounded(ModelCheck* check, LpSolution* out) const;
+  bool no_progress(int iteration, const Progress& p, const ModelCheck& check,
+                   LpSolution* out);
+  bool limit_reached(int iteration, const Progress& p, LpSolution* out) const;
+  // The step-length test at the end of an iteration: three steps in a row
+  // below 1e-10 of the way to the boundary end the solve.
+  bool stalled(int iteration, double alpha, const Progress& p, LpSolution* out);
+
+  // The stages of one iteration.
+  bool normal_matrix(int iteration, LpSolution* out);
+  bool predictor_corrector(int iteration, double* alpha_affine, double* sigma,
+                           LpSolution* out);
+  double centrality_correctors(double target, int* correctors);
+  void take_step(double alpha);
+
   // Solves the Newton system of the embedding for residual right-hand sides
   // (rp, rd, rg) and complementarity rows (rxz for X Z, rtk for tau kappa),
   // with the factor, q_, v_ and d_ of the current iteration.
@@ -375,6 +415,9 @@ class HomogeneousIpm {
                           double dkappa) const;
   void unscale(std::vector<double>* x, std::vector<double>* y,
                std::vector<double>* z, double divide) const;
+  // The current iterate divided by tau, unscaled into *out, for the answers
+  // that end without a certificate.
+  void report_iterate(LpSolution* out) const;
   double free_regularisation() const;
 
   const LpModel& model_;
@@ -385,6 +428,14 @@ class HomogeneousIpm {
   const std::chrono::steady_clock::time_point started_ =
       std::chrono::steady_clock::now();
   NormalEquations normal_;
+
+  // Max-norms of the internal b and c, for the termination tests.
+  double b_norm_ = 0.0, c_norm_ = 0.0;
+  // Progress across iterations: the best merit max(pres, dres, gap) seen
+  // (improved by at least half), when, and the steps stalled in a row.
+  double best_merit_ = std::numeric_limits<double>::infinity();
+  int best_iteration_ = 0;
+  int stalls_ = 0;
 
   std::vector<double> x_, y_, z_;
   double tau_ = 1.0, kappa_ = 1.0, mu_ = 1.0;
@@ -626,18 +677,13 @@ void HomogeneousIpm::unscale(std::vector<double>* x, std::vector<double>* y,
     (*y)[lp_.model_row[i]] = lp_.c_scale * lp_.row_scale[i] * y_[i] / divide;
 }
 
-LpSolution HomogeneousIpm::run() {
-  LpSolution out;
-  const int max_iterations = options_.max_iterations > 0
-                                 ? options_.max_iterations
-                                 : kDefaultMaxIterations;
-  const double tol = options_.tolerance;
+bool HomogeneousIpm::prepare(LpSolution* out) {
   std::string why;
   if (!normal_.analyse(m_, n_, a_.start, a_.row, a_.val, &why) ||
       !starting_point(&why)) {
-    out.termination = LpTermination::kNumericalFailure;
-    out.message = why;
-    return out;
+    out->termination = LpTermination::kNumericalFailure;
+    out->message = why;
+    return false;
   }
   if (options_.verbose)
     std::fprintf(stderr,
@@ -649,208 +695,284 @@ LpSolution HomogeneousIpm::run() {
     v->assign(static_cast<std::size_t>(n_), 0.0);
   for (auto* v : {&q_, &rhs_, &ep_, &ax_work_})
     v->assign(static_cast<std::size_t>(m_), 0.0);
-  const Csc model_a = model_matrix(model_);
-  const double b_norm = inf_norm(lp_.b), c_norm = inf_norm(lp_.c);
-  std::vector<double> mx, my, mz;
-  int stalls = 0;
-  double best_merit = std::numeric_limits<double>::infinity();
-  int best_iteration = 0;
+  return true;
+}
+
+HomogeneousIpm::Progress HomogeneousIpm::progress() const {
+  Progress p;
+  p.pres = inf_norm(rp_) / tau_ / (1.0 + b_norm_);
+  p.dres = inf_norm(rd_) / tau_ / (1.0 + c_norm_);
+  p.cx = dot(lp_.c, x_);
+  p.by = dot(lp_.b, y_);
+  p.gap = std::abs(p.cx - p.by) / tau_ / (1.0 + std::abs(p.cx / tau_));
+  return p;
+}
+
+bool HomogeneousIpm::terminated(int iteration, const Progress& p,
+                                ModelCheck* check, LpSolution* out) {
+  const double tol = options_.tolerance;
+  if (non_finite(iteration, p, out)) return true;
+  if (p.pres <= tol && p.dres <= tol && p.gap <= tol && optimal(check, out))
+    return true;
+  // Certificates: in the embedding tau -> 0 on infeasible problems and
+  // (y, z) or x tend to a Farkas ray. Checked on the internal data first
+  // (cheap), then verified on the model.
+  if (p.by > 0.0 && infeasible(p.by, check, out)) return true;
+  if (p.cx < 0.0 && inf_norm(ax_) <= tol * -p.cx && unbounded(check, out))
+    return true;
+  return no_progress(iteration, p, *check, out) ||
+         limit_reached(iteration, p, out);
+}
+
+bool HomogeneousIpm::non_finite(int iteration, const Progress& p,
+                                LpSolution* out) const {
+  if (std::isfinite(p.pres + p.dres + p.gap + mu_ + tau_ + kappa_))
+    return false;
+  out->termination = LpTermination::kNumericalFailure;
+  out->message = "ipm: iterate became non-finite at iteration " +
+                 std::to_string(iteration);
+  return true;
+}
+
+// Met on the internal data; optimal only if met on the model too.
+bool HomogeneousIpm::optimal(ModelCheck* check, LpSolution* out) const {
+  const double tol = options_.tolerance;
+  std::vector<double>&mx = check->x, &my = check->y, &mz = check->z;
+  unscale(&mx, &my, &mz, tau_);
+  const Residuals r = model_residuals(model_, check->a, mx, my, mz);
+  if (!(r.primal <= tol && r.dual <= tol && r.gap <= tol)) return false;
+  out->termination = LpTermination::kOptimal;
+  out->objective = r.objective;
+  out->message = "ipm: optimal; relative residuals primal " +
+                 format("%.2e dual %.2e gap %.2e", r.primal, r.dual, r.gap);
+  out->x = std::move(mx);
+  out->y = std::move(my);
+  out->z = std::move(mz);
+  return true;
+}
+
+// y a Farkas certificate: A^T y <= 0 (= 0 on free columns) relative to b^T y.
+bool HomogeneousIpm::infeasible(double by, ModelCheck* check,
+                                LpSolution* out) const {
+  double viol = 0.0;
+  for (int j = 0; j < n_; ++j)
+    viol = std::max(viol, lp_.free[j] ? std::abs(aty_[j]) : aty_[j]);
+  if (!(viol <= options_.tolerance * by)) return false;
+  std::vector<double>&mx = check->x, &my = check->y, &mz = check->z;
+  double quality = 0.0;
+  unscale(&mx, &my, &mz, 1.0);
+  if (!verify_infeasible(model_, check->a, &my, &quality)) return false;
+  out->termination = LpTermination::kInfeasible;
+  out->objective = std::numeric_limits<double>::infinity();
+  std::vector<double> aty;
+  check->a.transpose_times(my, &aty);
+  for (int j = 0; j < n_; ++j)
+    mz[j] = model_.free[j] ? 0.0 : std::max(0.0, -aty[j]);
+  out->message =
+      "ipm: infeasible; Farkas certificate y with b^T y = 1 and A^T y "
+      "<= 0 "
+      "(quality " +
+      format("%.1e", quality) + ") is returned in y";
+  out->x.assign(static_cast<std::size_t>(n_), 0.0);
+  out->y = std::move(my);
+  out->z = std::move(mz);
+  return true;
+}
+
+// x a ray: A x ~ 0 relative to -c^T x, already tested by the caller.
+bool HomogeneousIpm::unbounded(ModelCheck* check, LpSolution* out) const {
+  std::vector<double>&mx = check->x, &my = check->y, &mz = check->z;
+  unscale(&mx, &my, &mz, 1.0);
+  double quality = 0.0;
+  if (!verify_unbounded(model_, check->a, &mx, &quality)) return false;
+  out->termination = LpTermination::kUnbounded;
+  out->objective = -std::numeric_limits<double>::infinity();
+  out->message =
+      "ipm: unbounded (dual infeasible); ray d >= 0 with A d = 0 and c^T "
+      "d < 0 "
+      "(quality " +
+      format("%.1e", quality) + ") is returned in x";
+  out->x = std::move(mx);
+  out->y.assign(static_cast<std::size_t>(model_.rows), 0.0);
+  out->z.assign(static_cast<std::size_t>(n_), 0.0);
+  return true;
+}
+
+bool HomogeneousIpm::no_progress(int iteration, const Progress& p,
+                                 const ModelCheck& check, LpSolution* out) {
+  // Complementarity long since met yet the residuals no longer improve:
+  // further iterations would only run to the limit.
+  const double merit = std::max({p.pres, p.dres, p.gap});
+  if (merit < 0.5 * best_merit_) {
+    best_merit_ = merit;
+    best_iteration_ = iteration;
+  }
+  if (!(iteration - best_iteration_ >= 20 && mu_ < 1e-2 * options_.tolerance))
+    return false;
+  out->termination = LpTermination::kNumericalFailure;
+  unscale(&out->x, &out->y, &out->z, tau_);
+  const Residuals r = model_residuals(model_, check.a, out->x, out->y, out->z);
+  out->message = "ipm: no progress for 20 iterations at iteration " +
+                 std::to_string(iteration) +
+                 format("; primal %.2e dual %.2e gap %.2e mu %.1e", p.pres,
+                        p.dres, p.gap, mu_) +
+                 format(" (on the model: primal %.2e dual %.2e gap %.2e)",
+                        r.primal, r.dual, r.gap);
+  out->objective = dot(model_.cost, out->x);
+  return true;
+}
+
+bool HomogeneousIpm::limit_reached(int iteration, const Progress& p,
+                                   LpSolution* out) const {
+  const int max_iterations = options_.max_iterations > 0
+                                 ? options_.max_iterations
+                                 : kDefaultMaxIterations;
+  const bool out_of_time =
+      options_.time_limit > 0 &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_)
+              .count() > options_.time_limit;
+  if (!(iteration >= max_iterations || out_of_time)) return false;
+  out->termination = LpTermination::kIterationLimit;
+  out->message =
+      (out_of_time ? "ipm: time limit at iteration " + std::to_string(iteration)
+                   : "ipm: iteration limit " + std::to_string(max_iterations)) +
+      format(" reached; primal %.2e dual %.2e gap %.2e", p.pres, p.dres, p.gap);
+  report_iterate(out);
+  return true;
+}
+
+bool HomogeneousIpm::stalled(int iteration, double alpha, const Progress& p,
+                             LpSolution* out) {
+  if (alpha > 1e-10) {
+    stalls_ = 0;
+    return false;
+  }
+  if (++stalls_ < 3) return false;
+  out->termination = LpTermination::kNumericalFailure;
+  out->message =
+      "ipm: stalled (step lengths below 1e-10) at iteration " +
+      std::to_string(iteration) +
+      format("; primal %.2e dual %.2e gap %.2e", p.pres, p.dres, p.gap);
+  report_iterate(out);
+  return true;
+}
+
+void HomogeneousIpm::report_iterate(LpSolution* out) const {
+  unscale(&out->x, &out->y, &out->z, tau_);
+  out->objective = dot(model_.cost, out->x);
+}
+
+// Factorises A D A^T for this iterate and solves for the dtau column of the
+// system, which is the same for both directions.
+bool HomogeneousIpm::normal_matrix(int iteration, LpSolution* out) {
+  const double rho = free_regularisation();
+  rho_free_ = rho;
+  for (int j = 0; j < n_; ++j)
+    d_[j] = lp_.free[j] ? 1.0 / rho : std::clamp(x_[j] / z_[j], 1e-30, 1e30);
+  std::string why;
+  if (!normal_.factorise(d_, &why)) {
+    out->termination = LpTermination::kNumericalFailure;
+    out->message = "ipm: " + why + " at iteration " + std::to_string(iteration);
+    return false;
+  }
+  for (int j = 0; j < n_; ++j) tmp_n_[j] = d_[j] * lp_.c[j];
+  a_.times(tmp_n_, &rhs_);
+  for (int i = 0; i < m_; ++i) rhs_[i] += lp_.b[i];
+  if (!normal_.solve(rhs_, &q_)) {
+    out->termination = LpTermination::kNumericalFailure;
+    out->message = "ipm: normal-equations solve failed at iteration " +
+                   std::to_string(iteration);
+    return false;
+  }
+  a_.transpose_times(q_, &v_);
+  for (int j = 0; j < n_; ++j) v_[j] = d_[j] * (v_[j] - lp_.c[j]);
+  return true;
+}
+
+// Mehrotra's predictor (affine_) and centring-corrector (step_) directions.
+bool HomogeneousIpm::predictor_corrector(int iteration, double* alpha_affine,
+                                         double* sigma, LpSolution* out) {
+  // Predictor: pure Newton towards mu = 0.
+  for (int j = 0; j < n_; ++j) rxz_[j] = -x_[j] * z_[j];
+  bool ok = direction(1.0, rxz_, -tau_ * kappa_, &affine_);
+  const Direction& a = affine_;
+  const double alpha_a =
+      ok ? step_to_boundary(a.dx, a.dz, a.dtau, a.dkappa) : 0.0;
+  double mu_a = (tau_ + alpha_a * a.dtau) * (kappa_ + alpha_a * a.dkappa);
+  for (int j = 0; j < n_; ++j)
+    if (!lp_.free[j])
+      mu_a += (x_[j] + alpha_a * a.dx[j]) * (z_[j] + alpha_a * a.dz[j]);
+  mu_a /= lp_.nonnegative + 1;
+  const double s = std::clamp(std::pow(mu_a / mu_, 3.0), 0.0, 1.0);
+
+  // Corrector: centring to sigma mu plus the second-order term of the
+  // predictor.
+  for (int j = 0; j < n_; ++j)
+    rxz_[j] = lp_.free[j] ? 0.0 : -x_[j] * z_[j] - a.dx[j] * a.dz[j] + s * mu_;
+  ok = ok && direction(1.0 - s, rxz_,
+                       -tau_ * kappa_ - a.dtau * a.dkappa + s * mu_, &step_);
+  if (!ok) {
+    out->termination = LpTermination::kNumericalFailure;
+    out->message = "ipm: Newton direction failed at iteration " +
+                   std::to_string(iteration);
+    return false;
+  }
+  *alpha_affine = alpha_a;
+  *sigma = s;
+  return true;
+}
+
+// Up to kMaxCentralityCorrectors Gondzio correctors on step_; returns the
+// step to the boundary along the final step_.
+double HomogeneousIpm::centrality_correctors(double target, int* correctors) {
+  const Direction& dir = step_;
+  double alpha_max = step_to_boundary(dir.dx, dir.dz, dir.dtau, dir.dkappa);
+  *correctors = 0;
+  for (; *correctors < kMaxCentralityCorrectors && alpha_max < 1.0;
+       ++*correctors) {
+    if (!gondzio_corrector(target, &alpha_max)) break;
+  }
+  return alpha_max;
+}
+
+void HomogeneousIpm::take_step(double alpha) {
+  const Direction& dir = step_;
+  for (int j = 0; j < n_; ++j) {
+    x_[j] += alpha * dir.dx[j];
+    z_[j] += alpha * dir.dz[j];
+  }
+  for (int i = 0; i < m_; ++i) y_[i] += alpha * dir.dy[i];
+  tau_ += alpha * dir.dtau;
+  kappa_ += alpha * dir.dkappa;
+}
+
+LpSolution HomogeneousIpm::run() {
+  LpSolution out;
+  if (!prepare(&out)) return out;
+  ModelCheck check{model_matrix(model_), {}, {}, {}};
+  b_norm_ = inf_norm(lp_.b);
+  c_norm_ = inf_norm(lp_.c);
   for (int iteration = 0;; ++iteration) {
     out.iterations = iteration;
     residuals();
-    const double pres = inf_norm(rp_) / tau_ / (1.0 + b_norm);
-    const double dres = inf_norm(rd_) / tau_ / (1.0 + c_norm);
-    const double cx = dot(lp_.c, x_), by = dot(lp_.b, y_);
-    const double gap = std::abs(cx - by) / tau_ / (1.0 + std::abs(cx / tau_));
-    if (!std::isfinite(pres + dres + gap + mu_ + tau_ + kappa_)) {
-      out.termination = LpTermination::kNumericalFailure;
-      out.message = "ipm: iterate became non-finite at iteration " +
-                    std::to_string(iteration);
-      return out;
-    }
-    if (pres <= tol && dres <= tol && gap <= tol) {
-      unscale(&mx, &my, &mz, tau_);
-      const Residuals r = model_residuals(model_, model_a, mx, my, mz);
-      if (r.primal <= tol && r.dual <= tol && r.gap <= tol) {
-        out.termination = LpTermination::kOptimal;
-        out.objective = r.objective;
-        out.message =
-            "ipm: optimal; relative residuals primal " +
-            format("%.2e dual %.2e gap %.2e", r.primal, r.dual, r.gap);
-        out.x = std::move(mx);
-        out.y = std::move(my);
-        out.z = std::move(mz);
-        return out;
-      }
-    }
-    // Certificates: in the embedding tau -> 0 on infeasible problems and
-    // (y, z) or x tend to a Farkas ray. Checked on the internal data first
-    // (cheap), then verified on the model.
-    if (by > 0.0) {
-      double viol = 0.0;
-      for (int j = 0; j < n_; ++j)
-        viol = std::max(viol, lp_.free[j] ? std::abs(aty_[j]) : aty_[j]);
-      double quality = 0.0;
-      if (viol <= tol * by) {
-        unscale(&mx, &my, &mz, 1.0);
-        if (verify_infeasible(model_, model_a, &my, &quality)) {
-          out.termination = LpTermination::kInfeasible;
-          out.objective = std::numeric_limits<double>::infinity();
-          std::vector<double> aty;
-          model_a.transpose_times(my, &aty);
-          for (int j = 0; j < n_; ++j)
-            mz[j] = model_.free[j] ? 0.0 : std::max(0.0, -aty[j]);
-          out.message =
-              "ipm: infeasible; Farkas certificate y with b^T y = 1 and A^T y "
-              "<= 0 "
-              "(quality " +
-              format("%.1e", quality) + ") is returned in y";
-          out.x.assign(static_cast<std::size_t>(n_), 0.0);
-          out.y = std::move(my);
-          out.z = std::move(mz);
-          return out;
-        }
-      }
-    }
-    if (cx < 0.0 && inf_norm(ax_) <= tol * -cx) {
-      unscale(&mx, &my, &mz, 1.0);
-      double quality = 0.0;
-      if (verify_unbounded(model_, model_a, &mx, &quality)) {
-        out.termination = LpTermination::kUnbounded;
-        out.objective = -std::numeric_limits<double>::infinity();
-        out.message =
-            "ipm: unbounded (dual infeasible); ray d >= 0 with A d = 0 and c^T "
-            "d < 0 "
-            "(quality " +
-            format("%.1e", quality) + ") is returned in x";
-        out.x = std::move(mx);
-        out.y.assign(static_cast<std::size_t>(model_.rows), 0.0);
-        out.z.assign(static_cast<std::size_t>(n_), 0.0);
-        return out;
-      }
-    }
-    // Complementarity long since met yet the residuals no longer improve:
-    // further iterations would only run to the limit.
-    const double merit = std::max({pres, dres, gap});
-    if (merit < 0.5 * best_merit) {
-      best_merit = merit;
-      best_iteration = iteration;
-    }
-    if (iteration - best_iteration >= 20 && mu_ < 1e-2 * tol) {
-      out.termination = LpTermination::kNumericalFailure;
-      unscale(&out.x, &out.y, &out.z, tau_);
-      const Residuals r = model_residuals(model_, model_a, out.x, out.y, out.z);
-      out.message = "ipm: no progress for 20 iterations at iteration " +
-                    std::to_string(iteration) +
-                    format("; primal %.2e dual %.2e gap %.2e mu %.1e", pres,
-                           dres, gap, mu_) +
-                    format(" (on the model: primal %.2e dual %.2e gap %.2e)",
-                           r.primal, r.dual, r.gap);
-      out.objective = dot(model_.cost, out.x);
-      return out;
-    }
-    const bool out_of_time = options_.time_limit > 0 &&
-                             std::chrono::duration<double>(
-                                 std::chrono::steady_clock::now() - started_)
-                                     .count() > options_.time_limit;
-    if (iteration >= max_iterations || out_of_time) {
-      out.termination = LpTermination::kIterationLimit;
-      out.message =
-          (out_of_time
-               ? "ipm: time limit at iteration " + std::to_string(iteration)
-               : "ipm: iteration limit " + std::to_string(max_iterations)) +
-          format(" reached; primal %.2e dual %.2e gap %.2e", pres, dres, gap);
-      unscale(&out.x, &out.y, &out.z, tau_);
-      out.objective = dot(model_.cost, out.x);
-      return out;
-    }
-
-    const double rho = free_regularisation();
-    rho_free_ = rho;
-    for (int j = 0; j < n_; ++j)
-      d_[j] = lp_.free[j] ? 1.0 / rho : std::clamp(x_[j] / z_[j], 1e-30, 1e30);
-    if (!normal_.factorise(d_, &why)) {
-      out.termination = LpTermination::kNumericalFailure;
-      out.message =
-          "ipm: " + why + " at iteration " + std::to_string(iteration);
-      return out;
-    }
-    // The dtau column of the system is the same for both directions.
-    for (int j = 0; j < n_; ++j) tmp_n_[j] = d_[j] * lp_.c[j];
-    a_.times(tmp_n_, &rhs_);
-    for (int i = 0; i < m_; ++i) rhs_[i] += lp_.b[i];
-    if (!normal_.solve(rhs_, &q_)) {
-      out.termination = LpTermination::kNumericalFailure;
-      out.message = "ipm: normal-equations solve failed at iteration " +
-                    std::to_string(iteration);
-      return out;
-    }
-    a_.transpose_times(q_, &v_);
-    for (int j = 0; j < n_; ++j) v_[j] = d_[j] * (v_[j] - lp_.c[j]);
-
-    // Predictor: pure Newton towards mu = 0.
-    for (int j = 0; j < n_; ++j) rxz_[j] = -x_[j] * z_[j];
-    bool ok = direction(1.0, rxz_, -tau_ * kappa_, &affine_);
-    const Direction& a = affine_;
-    const double alpha_a =
-        ok ? step_to_boundary(a.dx, a.dz, a.dtau, a.dkappa) : 0.0;
-    double mu_a = (tau_ + alpha_a * a.dtau) * (kappa_ + alpha_a * a.dkappa);
-    for (int j = 0; j < n_; ++j)
-      if (!lp_.free[j])
-        mu_a += (x_[j] + alpha_a * a.dx[j]) * (z_[j] + alpha_a * a.dz[j]);
-    mu_a /= lp_.nonnegative + 1;
-    const double sigma = std::clamp(std::pow(mu_a / mu_, 3.0), 0.0, 1.0);
-
-    // Corrector: centring to sigma mu plus the second-order term of the
-    // predictor.
-    for (int j = 0; j < n_; ++j)
-      rxz_[j] =
-          lp_.free[j] ? 0.0 : -x_[j] * z_[j] - a.dx[j] * a.dz[j] + sigma * mu_;
-    ok = ok &&
-         direction(1.0 - sigma, rxz_,
-                   -tau_ * kappa_ - a.dtau * a.dkappa + sigma * mu_, &step_);
-    const Direction& dir = step_;
-    if (!ok) {
-      out.termination = LpTermination::kNumericalFailure;
-      out.message = "ipm: Newton direction failed at iteration " +
-                    std::to_string(iteration);
-      return out;
-    }
-    double alpha_max = step_to_boundary(dir.dx, dir.dz, dir.dtau, dir.dkappa);
+    const Progress p = progress();
+    if (terminated(iteration, p, &check, &out)) return out;
+    if (!normal_matrix(iteration, &out)) return out;
+    double alpha_a = 0.0, sigma = 0.0;
+    if (!predictor_corrector(iteration, &alpha_a, &sigma, &out)) return out;
     int correctors = 0;
-    for (; correctors < kMaxCentralityCorrectors && alpha_max < 1.0;
-         ++correctors) {
-      if (!gondzio_corrector(sigma * mu_, &alpha_max)) break;
-    }
+    const double alpha_max = centrality_correctors(sigma * mu_, &correctors);
+    // The embedding couples primal and dual through tau: one common step.
     const double alpha = std::min(1.0, kStepFraction * alpha_max);
     if (options_.verbose)
       std::fprintf(stderr,
                    "ipm %3d  pres %.2e  dres %.2e  gap %.2e  mu %.2e  tau %.2e "
                    " kappa %.2e  "
                    "a_aff %.3f  a %.3f  sigma %.3f  correctors %d\n",
-                   iteration, pres, dres, gap, mu_, tau_, kappa_, alpha_a,
+                   iteration, p.pres, p.dres, p.gap, mu_, tau_, kappa_, alpha_a,
                    alpha, sigma, correctors);
-    if (!(alpha > 1e-10)) {
-      if (++stalls >= 3) {
-        out.termination = LpTermination::kNumericalFailure;
-        out.message =
-            "ipm: stalled (step lengths below 1e-10) at iteration " +
-            std::to_string(iteration) +
-            format("; primal %.2e dual %.2e gap %.2e", pres, dres, gap);
-        unscale(&out.x, &out.y, &out.z, tau_);
-        out.objective = dot(model_.cost, out.x);
-        return out;
-      }
-    } else {
-      stalls = 0;
-    }
-    for (int j = 0; j < n_; ++j) {
-      x_[j] += alpha * dir.dx[j];
-      z_[j] += alpha * dir.dz[j];
-    }
-    for (int i = 0; i < m_; ++i) y_[i] += alpha * dir.dy[i];
-    tau_ += alpha * dir.dtau;
-    kappa_ += alpha * dir.dkappa;
+    if (stalled(iteration, alpha, p, &out)) return out;
+    take_step(alpha);
   }
 }
 
