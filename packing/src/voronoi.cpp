@@ -203,6 +203,171 @@ bool fail(TessellationReport* report, std::string why) {
   return false;
 }
 
+// Step 4 of tessellate: Voronoi vertices, one per face touching a real seed,
+// snapped onto the edges they belong to. Each face's info() becomes the
+// index of its vertex (-1: none).
+bool voronoi_vertices(const Rect& domain, double snap, Delaunay* dt,
+                      std::vector<Vec2>* vertex, TessellationReport* report) {
+  vertex->reserve(2 * dt->number_of_vertices());
+  for (auto f = dt->all_faces_begin(); f != dt->all_faces_end(); ++f) {
+    f->info() = -1;
+    if (dt->is_infinite(f)) continue;
+    bool touches_real = false;
+    for (int k = 0; k < 3; ++k) touches_real |= f->vertex(k)->info() >= 0;
+    if (!touches_real) continue;
+    Vec2 c = circumcentre(f);
+    if (!std::isfinite(c.x) || !std::isfinite(c.y))
+      return fail(report,
+                  "a Voronoi vertex could not be computed (degenerate seeds)");
+    if (std::abs(c.x - domain.x0) <= snap) c.x = domain.x0;
+    if (std::abs(c.x - domain.x1) <= snap) c.x = domain.x1;
+    if (std::abs(c.y - domain.y0) <= snap) c.y = domain.y0;
+    if (std::abs(c.y - domain.y1) <= snap) c.y = domain.y1;
+    f->info() = static_cast<int>(vertex->size());
+    vertex->push_back(c);
+  }
+  return true;
+}
+
+// Zero-length Voronoi edges (co-circular seeds), and edges shorter than the
+// requested minimum, collapse to one vertex.
+bool collapse_short_edges(const Delaunay& dt, const Rect& domain,
+                          double merge_tol, double min_edge, Merger* merger,
+                          std::vector<Vec2>* vertex,
+                          TessellationReport* report) {
+  const double collapse = std::max(merge_tol, min_edge);
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    const int a = e->first->info();
+    const int b = e->first->neighbor(e->second)->info();
+    if (a >= 0 && b >= 0 && distance((*vertex)[a], (*vertex)[b]) <= collapse)
+      merger->unite(a, b);
+  }
+  return !(min_edge > merge_tol) ||
+         place_merged_vertices(merger, vertex, domain, report);
+}
+
+// The merged Voronoi vertices around seed vertex v, counter-clockwise, and
+// for each the last face of its group around v (the face whose vertex the
+// cell edge leaves). False on an unbounded cell.
+bool cell_corners(const Delaunay& dt, Delaunay::Vertex_handle v, Merger* merger,
+                  std::vector<int>* poly_ids,
+                  std::vector<Delaunay::Face_handle>* last_face) {
+  poly_ids->clear();
+  last_face->clear();
+  auto fc = dt.incident_faces(v);
+  const auto first = fc;
+  do {
+    if (dt.is_infinite(fc)) return false;
+    // Faces around v with one merged vertex form a group; the cell edge
+    // leaves the group from its last face.
+    const int id = merger->find(fc->info());
+    if (poly_ids->empty() || poly_ids->back() != id) {
+      poly_ids->push_back(id);
+      last_face->push_back(fc);
+    } else {
+      last_face->back() = fc;
+    }
+  } while (++fc != first);
+  if (poly_ids->size() > 1 && poly_ids->front() == poly_ids->back()) {
+    poly_ids->pop_back();
+    last_face->pop_back();
+  }
+  return true;
+}
+
+// What building the cells leaves for the contacts, and the lists reused
+// from cell to cell. Owned by tessellate so that they live (and are freed)
+// just as they would as its locals.
+struct CellScratch {
+  std::vector<char> built;      // per seed: its cell was built
+  std::vector<int> edge_after;  // see build_cells
+  std::vector<int> poly_ids;    // merged vertex ids around one seed
+  std::vector<Delaunay::Face_handle> last_face;  // edge k leaves its vertex
+};
+
+// Step 5: cells, the Voronoi vertices around each seed, counter-clockwise.
+// Seeds are visited in the triangulation's storage order, which follows its
+// spatial sort: far fewer cache misses than visiting by index.
+// edge_after[3 f + s] is the cell edge that leaves the Voronoi vertex of
+// face f, in the cell of the face's vertex s (-1: no such edge).
+bool build_cells(const Delaunay& dt, const std::vector<Vec2>& vertex,
+                 double merge_tol, double min_edge, Merger* merger,
+                 CellScratch* scratch, Packing* packing,
+                 TessellationReport* report) {
+  const int n = static_cast<int>(packing->seeds.size());
+  packing->cells.resize(static_cast<std::size_t>(n));
+  std::vector<char>& built = scratch->built;
+  std::vector<int>& edge_after = scratch->edge_after;
+  std::vector<int>& poly_ids = scratch->poly_ids;
+  std::vector<Delaunay::Face_handle>& last_face = scratch->last_face;
+  built.assign(static_cast<std::size_t>(n), 0);
+  edge_after.assign(3 * vertex.size(), -1);
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end();
+       ++v) {
+    const int i = v->info();
+    if (i < 0) continue;
+    built[i] = 1;
+    if (!cell_corners(dt, v, merger, &poly_ids, &last_face))
+      return fail(report,
+                  "seed " + std::to_string(i) + " has an unbounded cell");
+    std::vector<Vec2> poly;
+    poly.reserve(poly_ids.size());
+    for (int id : poly_ids) poly.push_back(vertex[merger->find(id)]);
+    packing->cells[i] = ConvexPolygon(std::move(poly));
+    // Merging short edges moves vertices by up to min_edge: a cell that
+    // loses its convexity (or collapses) cannot be a particle.
+    if (min_edge > merge_tol && !packing->cells[i].is_convex_ccw(1e-9))
+      return fail(report,
+                  "min_edge = " + std::to_string(min_edge) + " m: cell " +
+                      std::to_string(i) +
+                      " would lose its convexity or vanish; use a smaller "
+                      "min_edge");
+    for (std::size_t k = 0; k < last_face.size(); ++k) {
+      const auto& f = last_face[k];
+      edge_after[3 * f->info() + f->index(v)] = static_cast<int>(k);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (!built[i])
+      return fail(report, "seed " + std::to_string(i) +
+                              " vanished from the triangulation");
+  return true;
+}
+
+// Step 6: contacts, one per Delaunay edge between two seeds whose dual
+// Voronoi edge survived merging. Face f is (a, c, b) counter-clockwise with
+// edge (a, b) opposite c; around b, the edge towards a leaves f's vertex;
+// around a, the edge towards b leaves the vertex of the face g across
+// (a, b).
+bool build_contacts(const Delaunay& dt, const std::vector<int>& edge_after,
+                    Packing* packing, TessellationReport* report) {
+  packing->contacts.reserve(3 * packing->seeds.size());
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    const auto f = e->first;
+    const int j = e->second;
+    const auto g = f->neighbor(j);
+    const auto va = f->vertex(Delaunay::ccw(j));
+    const auto vb = f->vertex(Delaunay::cw(j));
+    int a = va->info(), b = vb->info();
+    if (a < 0 || b < 0) continue;
+    int ea = edge_after[3 * g->info() + g->index(va)];
+    int eb = edge_after[3 * f->info() + Delaunay::cw(j)];
+    if (ea < 0 && eb < 0) continue;  // a zero-length Voronoi edge
+    if (ea < 0 || eb < 0)
+      return fail(report, "cells " + std::to_string(a) + " and " +
+                              std::to_string(b) +
+                              " disagree on their shared edge");
+    if (a > b) {
+      std::swap(a, b);
+      std::swap(ea, eb);
+    }
+    const ConvexPolygon& cell = packing->cells[a];
+    packing->contacts.push_back(
+        {a, b, ea, eb, cell[ea], cell.at_cyclic(ea, 1)});
+  }
+  return true;
+}
+
 }  // namespace
 
 Packing tessellate(const Rect& domain, const std::vector<Vec2>& input_seeds,
@@ -280,140 +445,23 @@ Packing tessellate(const Rect& domain, const std::vector<Vec2>& input_seeds,
     }
   }
 
-  // 4. Voronoi vertices: one per face touching a real seed, snapped onto
-  // the edges they belong to.
+  // 4. Voronoi vertices, short edges collapsed.
   std::vector<Vec2> vertex;
-  vertex.reserve(2 * dt.number_of_vertices());
-  const double snap = merge_tol;
-  for (auto f = dt.all_faces_begin(); f != dt.all_faces_end(); ++f) {
-    f->info() = -1;
-    if (dt.is_infinite(f)) continue;
-    bool touches_real = false;
-    for (int k = 0; k < 3; ++k) touches_real |= f->vertex(k)->info() >= 0;
-    if (!touches_real) continue;
-    Vec2 c = circumcentre(f);
-    if (!std::isfinite(c.x) || !std::isfinite(c.y)) {
-      fail(report, "a Voronoi vertex could not be computed (degenerate seeds)");
-      return packing;
-    }
-    if (std::abs(c.x - domain.x0) <= snap) c.x = domain.x0;
-    if (std::abs(c.x - domain.x1) <= snap) c.x = domain.x1;
-    if (std::abs(c.y - domain.y0) <= snap) c.y = domain.y0;
-    if (std::abs(c.y - domain.y1) <= snap) c.y = domain.y1;
-    f->info() = static_cast<int>(vertex.size());
-    vertex.push_back(c);
-  }
-
-  // Zero-length Voronoi edges (co-circular seeds), and edges shorter than
-  // the requested minimum, collapse to one vertex.
-  const double collapse = std::max(merge_tol, options.min_edge);
+  if (!voronoi_vertices(domain, merge_tol, &dt, &vertex, report))
+    return packing;
   Merger merger(vertex.size());
-  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-    const int a = e->first->info();
-    const int b = e->first->neighbor(e->second)->info();
-    if (a >= 0 && b >= 0 && distance(vertex[a], vertex[b]) <= collapse)
-      merger.unite(a, b);
-  }
-  if (options.min_edge > merge_tol &&
-      !place_merged_vertices(&merger, &vertex, domain, report))
+  if (!collapse_short_edges(dt, domain, merge_tol, options.min_edge, &merger,
+                            &vertex, report))
     return packing;
 
-  // 5. Cells: the Voronoi vertices around each seed, counter-clockwise.
-  // Seeds are visited in the triangulation's storage order, which follows
-  // its spatial sort: far fewer cache misses than visiting by index.
-  // edge_after[3 f + s] is the cell edge that leaves the Voronoi vertex of
-  // face f, in the cell of the face's vertex s (-1: no such edge).
-  packing.cells.resize(static_cast<std::size_t>(n));
-  std::vector<char> built(static_cast<std::size_t>(n), 0);
-  std::vector<int> edge_after(3 * vertex.size(), -1);
-  std::vector<int> poly_ids;
-  std::vector<Delaunay::Face_handle> last_face;  // edge k leaves its vertex
-  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end();
-       ++v) {
-    const int i = v->info();
-    if (i < 0) continue;
-    built[i] = 1;
-    poly_ids.clear();
-    last_face.clear();
-    auto fc = dt.incident_faces(v);
-    const auto first = fc;
-    do {
-      if (dt.is_infinite(fc)) {
-        fail(report, "seed " + std::to_string(i) + " has an unbounded cell");
-        packing.cells.clear();
-        return packing;
-      }
-      // Faces around v with one merged vertex form a group; the cell edge
-      // leaves the group from its last face.
-      const int id = merger.find(fc->info());
-      if (poly_ids.empty() || poly_ids.back() != id) {
-        poly_ids.push_back(id);
-        last_face.push_back(fc);
-      } else {
-        last_face.back() = fc;
-      }
-    } while (++fc != first);
-    if (poly_ids.size() > 1 && poly_ids.front() == poly_ids.back()) {
-      poly_ids.pop_back();
-      last_face.pop_back();
-    }
-    std::vector<Vec2> poly;
-    poly.reserve(poly_ids.size());
-    for (int id : poly_ids) poly.push_back(vertex[merger.find(id)]);
-    packing.cells[i] = ConvexPolygon(std::move(poly));
-    // Merging short edges moves vertices by up to min_edge: a cell that
-    // loses its convexity (or collapses) cannot be a particle.
-    if (options.min_edge > merge_tol && !packing.cells[i].is_convex_ccw(1e-9)) {
-      fail(report,
-           "min_edge = " + std::to_string(options.min_edge) + " m: cell " +
-               std::to_string(i) +
-               " would lose its convexity or vanish; use a smaller min_edge");
-      packing.cells.clear();
-      return packing;
-    }
-    for (std::size_t k = 0; k < last_face.size(); ++k) {
-      const auto& f = last_face[k];
-      edge_after[3 * f->info() + f->index(v)] = static_cast<int>(k);
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    if (!built[i]) {
-      fail(report,
-           "seed " + std::to_string(i) + " vanished from the triangulation");
-      packing.cells.clear();
-      return packing;
-    }
-  }
-
-  // 6. Contacts: one per Delaunay edge between two seeds whose dual
-  // Voronoi edge survived merging. Face f is (a, c, b) counter-clockwise
-  // with edge (a, b) opposite c; around b, the edge towards a leaves f's
-  // vertex; around a, the edge towards b leaves the vertex of the face g
-  // across (a, b).
-  packing.contacts.reserve(3 * static_cast<std::size_t>(n));
-  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-    const auto f = e->first;
-    const int j = e->second;
-    const auto g = f->neighbor(j);
-    const auto va = f->vertex(Delaunay::ccw(j));
-    const auto vb = f->vertex(Delaunay::cw(j));
-    int a = va->info(), b = vb->info();
-    if (a < 0 || b < 0) continue;
-    int ea = edge_after[3 * g->info() + g->index(va)];
-    int eb = edge_after[3 * f->info() + Delaunay::cw(j)];
-    if (ea < 0 && eb < 0) continue;  // a zero-length Voronoi edge
-    if (ea < 0 || eb < 0) {
-      fail(report, "cells " + std::to_string(a) + " and " + std::to_string(b) +
-                       " disagree on their shared edge");
-      packing.cells.clear();
-      return packing;
-    }
-    if (a > b) {
-      std::swap(a, b);
-      std::swap(ea, eb);
-    }
-    const ConvexPolygon& cell = packing.cells[a];
-    packing.contacts.push_back({a, b, ea, eb, cell[ea], cell.at_cyclic(ea, 1)});
+  // 5. Cells, and 6. the contacts between them; a failure in either
+  // returns no cells.
+  CellScratch scratch;
+  if (!build_cells(dt, vertex, merge_tol, options.min_edge, &merger, &scratch,
+                   &packing, report) ||
+      !build_contacts(dt, scratch.edge_after, &packing, report)) {
+    packing.cells.clear();
+    return packing;
   }
   return packing;
 }
