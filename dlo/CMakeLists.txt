@@ -7,7 +7,6 @@ find_library(GLPK_LIBRARY glpk REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(rampart_dlo STATIC
-  src/module.cpp
   src/lp_model.cpp
   src/lp_solvers.cpp
   src/glpk_backend.cpp

@@ -9,6 +9,4 @@ std::unique_ptr<LpSolver> make_lp_solver(const std::string& name) {
   return nullptr;
 }
 
-std::vector<std::string> lp_solver_names() { return {"ipm", "glpk", "ipopt"}; }
-
 }  // namespace rampart::dlo

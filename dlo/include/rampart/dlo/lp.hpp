@@ -86,7 +86,5 @@ class LpSolver {
 // "ipm" (in-house primal-dual interior point, CHOLMOD), "glpk" (simplex),
 // "ipopt" (interior point). Returns nullptr for an unknown name.
 std::unique_ptr<LpSolver> make_lp_solver(const std::string& name);
-// The names make_lp_solver accepts.
-std::vector<std::string> lp_solver_names();
 
 }  // namespace rampart::dlo
