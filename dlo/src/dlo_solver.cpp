@@ -51,6 +51,11 @@ Vec2 column_jump(const Discontinuity& d, const LineColumn& c) {
           c.shear * d.sin + c.normal * d.cos};
 }
 
+// Index of the unordered node pair (a, b) among n nodes.
+std::size_t pair_key(int n, int a, int b) {
+  return static_cast<std::size_t>(std::min(a, b)) * n + std::max(a, b);
+}
+
 struct Assembly {
   LpModel model;
   std::vector<Discontinuity> lines;
@@ -103,6 +108,53 @@ double reduced_cost(const Discontinuity& d, const NodeLayout& L,
   return worst;
 }
 
+// Lines left out of the LP (in_lp false) whose most negative reduced cost
+// under the duals y is clearly below zero, each with that cost per unit
+// length and its node pair. d is the caller's scratch line.
+std::vector<std::pair<double, std::pair<int, int>>> violated_lines(
+    const DiscontinuityFactory& factory, const NodeLayout& L,
+    const std::vector<char>& in_lp, const LpSolution& s, double tolerance,
+    Discontinuity* d) {
+  const int n = static_cast<int>(L.position.size());
+  std::vector<std::pair<double, std::pair<int, int>>> violated;
+  const double floor = tolerance * (1.0 + std::abs(s.objective)) * 1e-3;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      if (in_lp[pair_key(n, a, b)] || !factory.make(a, b, d)) continue;
+      double scale = 0.0;
+      const double rc = reduced_cost(*d, L, s.y, &scale);
+      if (rc < -(1e3 * tolerance * scale + floor))
+        violated.push_back({rc / d->length, {a, b}});
+    }
+  }
+  return violated;
+}
+
+// The lines of the optimal LP that move: each line's shear and normal jump
+// summed over its columns, those above 1e-6 of the largest kept.
+void collect_mechanism(const Assembly& as, const NodeLayout& L,
+                       const LpSolution& s, DloResult* r) {
+  double biggest = 0.0;
+  std::vector<DloLine> all;
+  LineColumn cols[3];
+  for (std::size_t i = 0; i < as.lines.size(); ++i) {
+    const Discontinuity& line = as.lines[i];
+    const int k = line_columns(line, cols);
+    double sh = 0.0, no = 0.0;
+    for (int c = 0; c < k; ++c) {
+      const double x = s.x[as.first_column[i] + c];
+      sh += cols[c].shear * x;
+      no += cols[c].normal * x;
+    }
+    all.push_back({L.position[line.a], L.position[line.b], sh, no, line.edge});
+    biggest = std::max(biggest, std::hypot(sh, no));
+  }
+  for (const DloLine& line : all)
+    if (std::hypot(line.shear, line.normal) > 1e-6 * biggest)
+      r->mechanism.push_back(line);
+  r->active_discontinuities = static_cast<int>(r->mechanism.size());
+}
+
 }  // namespace
 
 DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
@@ -129,9 +181,6 @@ DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
       as.model.rhs[L.row[p] + 1] = L.rhs[p].y;
     }
   std::vector<char> in_lp(static_cast<std::size_t>(n) * n, 0);
-  auto pair_key = [n](int a, int b) {
-    return static_cast<std::size_t>(std::min(a, b)) * n + std::max(a, b);
-  };
   Discontinuity d;
   // Lines spanning at most `reach` lattice steps (all of them for the full
   // LP). Every potential line is counted on the first pass.
@@ -140,14 +189,14 @@ DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
   auto add_lines_within = [&](int reach_now, bool count) {
     for (int a = 0; a < n; ++a) {
       for (int b = a + 1; b < n; ++b) {
-        if (in_lp[pair_key(a, b)] && !count) continue;
+        if (in_lp[pair_key(n, a, b)] && !count) continue;
         if (!factory.make(a, b, &d)) continue;
         if (count) ++r.potential_discontinuities;
         const int di = std::abs(L.ij[a][0] - L.ij[b][0]),
                   dj = std::abs(L.ij[a][1] - L.ij[b][1]);
-        if (std::max(di, dj) > reach_now || in_lp[pair_key(a, b)]) continue;
+        if (std::max(di, dj) > reach_now || in_lp[pair_key(n, a, b)]) continue;
         append_line(d, L, &as);
-        in_lp[pair_key(a, b)] = 1;
+        in_lp[pair_key(n, a, b)] = 1;
       }
     }
   };
@@ -185,18 +234,7 @@ DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
     }
     if (s.termination != LpTermination::kOptimal || !options.adaptive) break;
     // Price every line left out; add the most violated.
-    std::vector<std::pair<double, std::pair<int, int>>> violated;
-    const double floor =
-        options.tolerance * (1.0 + std::abs(s.objective)) * 1e-3;
-    for (int a = 0; a < n; ++a) {
-      for (int b = a + 1; b < n; ++b) {
-        if (in_lp[pair_key(a, b)] || !factory.make(a, b, &d)) continue;
-        double scale = 0.0;
-        const double rc = reduced_cost(d, L, s.y, &scale);
-        if (rc < -(1e3 * options.tolerance * scale + floor))
-          violated.push_back({rc / d.length, {a, b}});
-      }
-    }
+    auto violated = violated_lines(factory, L, in_lp, s, options.tolerance, &d);
     // Lines priced as violated only by the LP's own tolerance leave the
     // optimum where it is: once a round moves it by less than this (and
     // never less than 1e-7, ten times below the accuracy the results are
@@ -229,7 +267,7 @@ DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
     for (const auto& [v, ab] : violated) {
       factory.make(ab.first, ab.second, &d);
       append_line(d, L, &as);
-      in_lp[pair_key(ab.first, ab.second)] = 1;
+      in_lp[pair_key(n, ab.first, ab.second)] = 1;
     }
   }
 
@@ -249,26 +287,7 @@ DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
   r.lp_discontinuities = static_cast<int>(as.lines.size());
   if (s.termination == LpTermination::kOptimal) {
     r.block_force = s.objective / packing::length(problem.block_velocity);
-    double biggest = 0.0;
-    std::vector<DloLine> all;
-    LineColumn cols[3];
-    for (std::size_t i = 0; i < as.lines.size(); ++i) {
-      const Discontinuity& line = as.lines[i];
-      const int k = line_columns(line, cols);
-      double sh = 0.0, no = 0.0;
-      for (int c = 0; c < k; ++c) {
-        const double x = s.x[as.first_column[i] + c];
-        sh += cols[c].shear * x;
-        no += cols[c].normal * x;
-      }
-      all.push_back(
-          {L.position[line.a], L.position[line.b], sh, no, line.edge});
-      biggest = std::max(biggest, std::hypot(sh, no));
-    }
-    for (const DloLine& line : all)
-      if (std::hypot(line.shear, line.normal) > 1e-6 * biggest)
-        r.mechanism.push_back(line);
-    r.active_discontinuities = static_cast<int>(r.mechanism.size());
+    collect_mechanism(as, L, s, &r);
   }
   r.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
