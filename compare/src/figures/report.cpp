@@ -50,6 +50,216 @@ std::string reading(double r) {
   return buf;
 }
 
+// The document head, its style sheet and the title.
+void append_head(const json& s, std::string* h) {
+  *h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
+  *h +=
+      "<meta name=\"viewport\" content=\"width=device-width, "
+      "initial-scale=1\">\n";
+  *h +=
+      "<title>rampart comparison</title>\n<style>\n"
+      "body{font-family:sans-serif;max-width:60rem;margin:1.5rem auto;"
+      "padding:0 1rem;color:#222;background:#fff;line-height:1.4}\n"
+      "h1{font-size:1.5rem}h2{font-size:1.2rem;border-bottom:1px solid #ccc;"
+      "margin-top:2rem}\n"
+      "table{border-collapse:collapse;margin:0.5rem 0;font-size:0.9rem}\n"
+      "td,th{border:1px solid #bbb;padding:0.2rem 0.5rem;text-align:right}\n"
+      "th{background:#f2f2f2}td:first-child,th:first-child{text-align:left}\n"
+      ".ci{color:#666;font-size:0.85em}svg{max-width:100%;height:auto}\n"
+      "pre{background:#f7f7f7;padding:0.5rem;font-size:0.8rem;overflow:auto}\n"
+      "@media print{body{max-width:none}details{display:none}}\n"
+      "</style></head><body>\n";
+  *h += "<h1>Earth pressure on a " + html_escape(s.value("mode", "")) +
+        " wall (condition " + html_escape(s.value("condition", "")) +
+        "): DEM, limit analysis and theory</h1>\n";
+}
+
+// The resolved case, folded away.
+void append_inputs(const std::string& resolved_case, std::string* h) {
+  *h +=
+      "<h2>Inputs</h2>\n<p>The resolved case (every field, defaults "
+      "included) repeats this run exactly.</p>\n<details><summary>case."
+      "resolved.toml</summary><pre>" +
+      html_escape(resolved_case) + "</pre></details>\n";
+}
+
+// The strength the biaxial test measured.
+void append_strength(const json& st, std::string* h) {
+  *h +=
+      "<h2>Soil strength from the biaxial test</h2>\n<table><tr><th>source"
+      "</th><th>φ_peak (°)</th><th>φ_crit (°)</th><th>critical state "
+      "reached</th></tr><tr><td>" +
+      html_escape(st.value("source", "")) + "</td><td>" +
+      num(st["phi_peak_deg"], "%.2f") + "</td><td>" +
+      num(st["phi_crit_deg"], "%.2f") + "</td><td>" +
+      (st.contains("critical_state_reached")
+           ? std::string(st["critical_state_reached"].get<bool>() ? "yes"
+                                                                  : "no")
+           : std::string("–")) +
+      "</td></tr></table>\n";
+}
+
+// K against d/H and the DEM's K values with their intervals.
+void append_dem_k(const json& dem, const ReportFigures& figures,
+                  std::string* h) {
+  *h += "<h2>K against wall displacement</h2>\n" + inline_svg(figures.k_vs_dh) +
+        "\n";
+  *h += "<table><tr><th>DEM (" + std::to_string(dem.value("seeds", 0)) +
+        " seeds)</th><th>mean</th></tr>";
+  *h += "<tr><td>K_peak</td><td>" + interval(dem["K_peak"]) + "</td></tr>";
+  *h += "<tr><td>K at d/H = 0.5 %</td><td>" + interval(dem["K_at_0.5pct"]) +
+        "</td></tr>";
+  *h += "<tr><td>K_critical</td><td>" + interval(dem["K_critical"]) +
+        "</td></tr>";
+  *h += "<tr><td>δ mobilised (°)</td><td>" +
+        interval(dem["delta_mobilised_critical"]) + "</td></tr></table>\n";
+}
+
+// The wall friction series: figures and table.
+void append_friction_series(const json& s, const ReportFigures& figures,
+                            std::string* h) {
+  *h +=
+      "<h2>K and wall friction</h2>\n<p>Each wall friction (and condition) "
+      "of the series: the DEM's K at peak (rings) and at critical state "
+      "(discs) with their 95 % intervals over the seeds, at the friction "
+      "mobilised there; the DLO at φ_crit and the mobilised δ (triangles); "
+      "the theories at φ_crit for 0 ≤ δ ≤ φ_crit.</p>\n" +
+      inline_svg(figures.k_vs_tan_delta) + "\n" +
+      inline_svg(figures.delta_vs_delta_w) + "\n";
+  *h +=
+      "<table><tr><th>condition</th><th>tan δ_w</th><th>K_peak</th><th>tan "
+      "δ at peak</th><th>K_critical</th><th>tan δ critical</th><th>DLO "
+      "(φ_crit)</th></tr>";
+  for (const json& p : s["friction_series"])
+    *h += "<tr><td>" + html_escape(p["condition"].get<std::string>()) +
+          "</td><td>" + num(p["wall_friction"], "%.2f") + "</td><td>" +
+          interval(p["K_peak"]) + "</td><td>" +
+          num(p["tan_delta_peak"]["mean"]) + "</td><td>" +
+          interval(p["K_critical"]) + "</td><td>" +
+          interval(p["tan_delta_critical"]) + "</td><td>" +
+          num(p["DLO_K_phi_crit"]) + "</td></tr>";
+  *h += "</table>\n";
+}
+
+// Every method's K against the DEM, and the DLO runs without an answer.
+void append_comparison(const json& s, std::string* h) {
+  *h +=
+      "<h2>Comparison</h2>\n<table><tr><th>method</th><th>φ</th><th>δ</th>"
+      "<th>K</th><th>DEM peak / K</th><th>DEM 0.5 % / K</th><th>DEM "
+      "critical / K</th></tr>\n";
+  for (const json& r : s["comparison"])
+    *h += "<tr><td>" + html_escape(r["method"].get<std::string>()) +
+          "</td><td>" + num(r["phi_deg"], "%.2f") + " (" +
+          html_escape(r["phi_from"].get<std::string>()) + ")</td><td>" +
+          num(r["delta_deg"], "%.2f") + " (" +
+          html_escape(r["delta_from"].get<std::string>()) +
+          (r["delta_capped"].get<bool>() ? ", capped at φ" : "") +
+          ")</td><td>" + num(r["K"]) + "</td><td>" +
+          num(r["DEM_K_peak_over_K"], "%.2f") + "</td><td>" +
+          num(r["DEM_K_half_percent_over_K"], "%.2f") + "</td><td>" +
+          num(r["DEM_K_critical_over_K"], "%.2f") + "</td></tr>\n";
+  *h += "</table>\n";
+  if (s.contains("dlo_failures") && !s["dlo_failures"].empty()) {
+    *h += "<p>DLO runs without an answer (their rows show –):</p><ul>";
+    for (const json& f : s["dlo_failures"])
+      *h += "<li>" + html_escape(f.value("run", "")) + ": " +
+            html_escape(f.value("message", "")) + "</li>";
+    *h += "</ul>\n";
+  }
+}
+
+// The mechanism overlay and the measured rupture surface.
+void append_mechanism(const json& s, const ReportFigures& figures,
+                      std::string* h) {
+  *h +=
+      "<h2>Mechanism</h2>\n<p>DLO slip lines for φ_crit and the DEM's "
+      "mobilised wall friction (green, line width ∝ jump) over the DEM's "
+      "accumulated particle rotation (blue clockwise, red anticlockwise) "
+      "near d/H = 2 %, with the Rankine rupture line from the wall toe "
+      "(orange, 45° ∓ φ_crit/2).</p>\n" +
+      inline_svg(figures.mechanism) + "\n";
+  if (s.contains("rupture_surface") && s["rupture_surface"].is_object())
+    *h += "<p>Rupture surface at d/H = " +
+          num(s["rupture_surface"]["d_over_H"], "%.3f") + ": measured " +
+          num(s["rupture_surface"]["measured_angle_deg"], "%.1f") +
+          "° from horizontal (purple; base of the particles that moved more "
+          "than half the wall), Rankine " +
+          num(s["rupture_surface"]["rankine_angle_deg"], "%.1f") + "°.</p>\n";
+}
+
+// The particle maps with their captions.
+void append_maps(const ReportFigures& figures, std::string* h) {
+  if (!figures.maps.empty()) {
+    *h += "<h2>Particle maps</h2>\n";
+    for (const auto& [caption, svg] : figures.maps)
+      *h += "<figure>" + inline_svg(svg) + "<figcaption>" +
+            html_escape(caption) + "</figcaption></figure>\n";
+  }
+}
+
+// The EC7 design check of each wall.
+void append_design_check(const json& s, std::string* h) {
+  *h += "<h2>Design check (EN 1997-1, Design Approach 1)</h2>\n";
+  if (s["design_check"].empty()) {
+    *h += "<p>The design check is made for the passive resistance only.</p>\n";
+  } else {
+    *h +=
+        "<p>φ'_k = φ_peak, δ_d = k φ_cv,d with φ_cv = φ_crit; C1: γ_φ' = 1.0, "
+        "γ_G = 1.35; C2 (M2): γ_φ' = 1.25 on tan φ', γ_G = 1.0. Design K_p "
+        "per unit of factored action = K_p,d / γ_G; the smaller governs "
+        "(slip-line values).</p>\n";
+    for (const json& d : s["design_check"]) {
+      *h += "<h3>" + html_escape(d["wall"].get<std::string>()) +
+            "</h3>\n<table><tr>"
+            "<th>combination</th><th>φ_d</th><th>δ_d</th><th>Rankine</th>"
+            "<th>Coulomb</th><th>Powrie</th><th>Sokolovskii</th><th>DLO</th></"
+            "tr>";
+      for (const json& c : d["combinations"])
+        *h += "<tr><td>" + html_escape(c["combination"].get<std::string>()) +
+              "</td><td>" + num(c["phi_d"], "%.2f") + "</td><td>" +
+              num(c["delta_d"], "%.2f") + "</td><td>" + num(c["rankine"]) +
+              "</td><td>" + num(c["coulomb"]) + "</td><td>" + num(c["powrie"]) +
+              "</td><td>" + num(c["sokolovskii"]) + "</td><td>" +
+              num(c["dlo"]) + "</td></tr>";
+      *h += "</table>\n<p>Governing: <strong>" +
+            html_escape(d["governing"].get<std::string>()) +
+            "</strong>, design K_p per unit action " +
+            num(d["design_K_per_unit_action"]) +
+            ". DEM at d/H = 0.5 % / design = " +
+            num(d["DEM_K_half_percent_over_design"], "%.2f") + ": " +
+            reading(d["DEM_K_half_percent_over_design"].is_number()
+                        ? d["DEM_K_half_percent_over_design"].get<double>()
+                        : NAN) +
+            ". At peak: " + num(d["DEM_K_peak_over_design"], "%.2f") +
+            "; at critical state: " +
+            num(d["DEM_K_critical_over_design"], "%.2f") + " (" +
+            reading(d["DEM_K_critical_over_design"].get<double>()) +
+            "). DLO / slip lines: " + num(d["DLO_over_sokolovskii"], "%.3f") +
+            ".</p>\n";
+    }
+  }
+}
+
+// Version, seeds, sizes and timing.
+void append_run_facts(const json& s, const json& st, const json& dem,
+                      std::string* h) {
+  *h += "<h2>Run facts</h2>\n<table>";
+  *h += "<tr><td>rampart</td><td>" +
+        html_escape(s.value("rampart_version", "")) + "</td></tr>";
+  *h += "<tr><td>seeds</td><td>" + std::to_string(dem.value("seeds", 0)) +
+        "</td></tr>";
+  *h += "<tr><td>particles per seed</td><td>" +
+        std::to_string(dem.value("particles_per_seed", 0)) + "</td></tr>";
+  *h += "<tr><td>DEM wall-clock (all seeds)</td><td>" +
+        num(dem["seconds"], "%.1f") + " s</td></tr>";
+  if (st.contains("reused"))
+    *h += "<tr><td>biaxial run</td><td>" +
+          std::string(st["reused"].get<bool>() ? "reused from the cache"
+                                               : "run now") +
+          "</td></tr>";
+  *h += "</table>\n</body></html>\n";
+}
+
 }  // namespace
 
 std::string report_html(const json& s, const ReportFigures& figures,
@@ -57,171 +267,16 @@ std::string report_html(const json& s, const ReportFigures& figures,
   const json& st = s["strength"];
   const json& dem = s["dem"];
   std::string h;
-  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
-  h += "<meta name=\"viewport\" content=\"width=device-width, "
-       "initial-scale=1\">\n";
-  h += "<title>rampart comparison</title>\n<style>\n"
-       "body{font-family:sans-serif;max-width:60rem;margin:1.5rem auto;"
-       "padding:0 1rem;color:#222;background:#fff;line-height:1.4}\n"
-       "h1{font-size:1.5rem}h2{font-size:1.2rem;border-bottom:1px solid #ccc;"
-       "margin-top:2rem}\n"
-       "table{border-collapse:collapse;margin:0.5rem 0;font-size:0.9rem}\n"
-       "td,th{border:1px solid #bbb;padding:0.2rem 0.5rem;text-align:right}\n"
-       "th{background:#f2f2f2}td:first-child,th:first-child{text-align:left}\n"
-       ".ci{color:#666;font-size:0.85em}svg{max-width:100%;height:auto}\n"
-       "pre{background:#f7f7f7;padding:0.5rem;font-size:0.8rem;overflow:auto}\n"
-       "@media print{body{max-width:none}details{display:none}}\n"
-       "</style></head><body>\n";
-  h += "<h1>Earth pressure on a " + html_escape(s.value("mode", "")) +
-       " wall (condition " + html_escape(s.value("condition", "")) +
-       "): DEM, limit analysis and theory</h1>\n";
-
-  h += "<h2>Inputs</h2>\n<p>The resolved case (every field, defaults "
-       "included) repeats this run exactly.</p>\n<details><summary>case."
-       "resolved.toml</summary><pre>" +
-       html_escape(resolved_case) + "</pre></details>\n";
-
-  h += "<h2>Soil strength from the biaxial test</h2>\n<table><tr><th>source"
-       "</th><th>φ_peak (°)</th><th>φ_crit (°)</th><th>critical state "
-       "reached</th></tr><tr><td>" +
-       html_escape(st.value("source", "")) + "</td><td>" +
-       num(st["phi_peak_deg"], "%.2f") + "</td><td>" +
-       num(st["phi_crit_deg"], "%.2f") + "</td><td>" +
-       (st.contains("critical_state_reached")
-            ? std::string(st["critical_state_reached"].get<bool>() ? "yes"
-                                                                   : "no")
-            : std::string("–")) +
-       "</td></tr></table>\n";
-
-  h += "<h2>K against wall displacement</h2>\n" + inline_svg(figures.k_vs_dh) +
-       "\n";
-  h += "<table><tr><th>DEM (" + std::to_string(dem.value("seeds", 0)) +
-       " seeds)</th><th>mean</th></tr>";
-  h += "<tr><td>K_peak</td><td>" + interval(dem["K_peak"]) + "</td></tr>";
-  h += "<tr><td>K at d/H = 0.5 %</td><td>" + interval(dem["K_at_0.5pct"]) +
-       "</td></tr>";
-  h += "<tr><td>K_critical</td><td>" + interval(dem["K_critical"]) +
-       "</td></tr>";
-  h += "<tr><td>δ mobilised (°)</td><td>" +
-       interval(dem["delta_mobilised_critical"]) + "</td></tr></table>\n";
-
-  h += "<h2>K and wall friction</h2>\n<p>Each wall friction (and condition) "
-       "of the series: the DEM's K at peak (rings) and at critical state "
-       "(discs) with their 95 % intervals over the seeds, at the friction "
-       "mobilised there; the DLO at φ_crit and the mobilised δ (triangles); "
-       "the theories at φ_crit for 0 ≤ δ ≤ φ_crit.</p>\n" +
-       inline_svg(figures.k_vs_tan_delta) + "\n" +
-       inline_svg(figures.delta_vs_delta_w) + "\n";
-  h += "<table><tr><th>condition</th><th>tan δ_w</th><th>K_peak</th><th>tan "
-       "δ at peak</th><th>K_critical</th><th>tan δ critical</th><th>DLO "
-       "(φ_crit)</th></tr>";
-  for (const json& p : s["friction_series"])
-    h += "<tr><td>" + html_escape(p["condition"].get<std::string>()) +
-         "</td><td>" + num(p["wall_friction"], "%.2f") + "</td><td>" +
-         interval(p["K_peak"]) + "</td><td>" +
-         num(p["tan_delta_peak"]["mean"]) + "</td><td>" +
-         interval(p["K_critical"]) + "</td><td>" +
-         interval(p["tan_delta_critical"]) + "</td><td>" +
-         num(p["DLO_K_phi_crit"]) + "</td></tr>";
-  h += "</table>\n";
-
-  h += "<h2>Comparison</h2>\n<table><tr><th>method</th><th>φ</th><th>δ</th>"
-       "<th>K</th><th>DEM peak / K</th><th>DEM 0.5 % / K</th><th>DEM "
-       "critical / K</th></tr>\n";
-  for (const json& r : s["comparison"])
-    h += "<tr><td>" + html_escape(r["method"].get<std::string>()) +
-         "</td><td>" + num(r["phi_deg"], "%.2f") + " (" +
-         html_escape(r["phi_from"].get<std::string>()) + ")</td><td>" +
-         num(r["delta_deg"], "%.2f") + " (" +
-         html_escape(r["delta_from"].get<std::string>()) +
-         (r["delta_capped"].get<bool>() ? ", capped at φ" : "") + ")</td><td>" +
-         num(r["K"]) + "</td><td>" + num(r["DEM_K_peak_over_K"], "%.2f") +
-         "</td><td>" + num(r["DEM_K_half_percent_over_K"], "%.2f") +
-         "</td><td>" + num(r["DEM_K_critical_over_K"], "%.2f") + "</td></tr>\n";
-  h += "</table>\n";
-  if (s.contains("dlo_failures") && !s["dlo_failures"].empty()) {
-    h += "<p>DLO runs without an answer (their rows show –):</p><ul>";
-    for (const json& f : s["dlo_failures"])
-      h += "<li>" + html_escape(f.value("run", "")) + ": " +
-           html_escape(f.value("message", "")) + "</li>";
-    h += "</ul>\n";
-  }
-
-  h += "<h2>Mechanism</h2>\n<p>DLO slip lines for φ_crit and the DEM's "
-       "mobilised wall friction (green, line width ∝ jump) over the DEM's "
-       "accumulated particle rotation (blue clockwise, red anticlockwise) "
-       "near d/H = 2 %, with the Rankine rupture line from the wall toe "
-       "(orange, 45° ∓ φ_crit/2).</p>\n" +
-       inline_svg(figures.mechanism) + "\n";
-  if (s.contains("rupture_surface") && s["rupture_surface"].is_object())
-    h += "<p>Rupture surface at d/H = " +
-         num(s["rupture_surface"]["d_over_H"], "%.3f") + ": measured " +
-         num(s["rupture_surface"]["measured_angle_deg"], "%.1f") +
-         "° from horizontal (purple; base of the particles that moved more "
-         "than half the wall), Rankine " +
-         num(s["rupture_surface"]["rankine_angle_deg"], "%.1f") + "°.</p>\n";
-
-  if (!figures.maps.empty()) {
-    h += "<h2>Particle maps</h2>\n";
-    for (const auto& [caption, svg] : figures.maps)
-      h += "<figure>" + inline_svg(svg) + "<figcaption>" +
-           html_escape(caption) + "</figcaption></figure>\n";
-  }
-
-  h += "<h2>Design check (EN 1997-1, Design Approach 1)</h2>\n";
-  if (s["design_check"].empty()) {
-    h += "<p>The design check is made for the passive resistance only.</p>\n";
-  } else {
-    h += "<p>φ'_k = φ_peak, δ_d = k φ_cv,d with φ_cv = φ_crit; C1: γ_φ' = 1.0, "
-         "γ_G = 1.35; C2 (M2): γ_φ' = 1.25 on tan φ', γ_G = 1.0. Design K_p "
-         "per unit of factored action = K_p,d / γ_G; the smaller governs "
-         "(slip-line values).</p>\n";
-    for (const json& d : s["design_check"]) {
-      h += "<h3>" + html_escape(d["wall"].get<std::string>()) +
-           "</h3>\n<table><tr>"
-           "<th>combination</th><th>φ_d</th><th>δ_d</th><th>Rankine</th>"
-           "<th>Coulomb</th><th>Powrie</th><th>Sokolovskii</th><th>DLO</th></"
-           "tr>";
-      for (const json& c : d["combinations"])
-        h += "<tr><td>" + html_escape(c["combination"].get<std::string>()) +
-             "</td><td>" + num(c["phi_d"], "%.2f") + "</td><td>" +
-             num(c["delta_d"], "%.2f") + "</td><td>" + num(c["rankine"]) +
-             "</td><td>" + num(c["coulomb"]) + "</td><td>" + num(c["powrie"]) +
-             "</td><td>" + num(c["sokolovskii"]) + "</td><td>" + num(c["dlo"]) +
-             "</td></tr>";
-      h += "</table>\n<p>Governing: <strong>" +
-           html_escape(d["governing"].get<std::string>()) +
-           "</strong>, design K_p per unit action " +
-           num(d["design_K_per_unit_action"]) +
-           ". DEM at d/H = 0.5 % / design = " +
-           num(d["DEM_K_half_percent_over_design"], "%.2f") + ": " +
-           reading(d["DEM_K_half_percent_over_design"].is_number()
-                       ? d["DEM_K_half_percent_over_design"].get<double>()
-                       : NAN) +
-           ". At peak: " + num(d["DEM_K_peak_over_design"], "%.2f") +
-           "; at critical state: " +
-           num(d["DEM_K_critical_over_design"], "%.2f") + " (" +
-           reading(d["DEM_K_critical_over_design"].get<double>()) +
-           "). DLO / slip lines: " + num(d["DLO_over_sokolovskii"], "%.3f") +
-           ".</p>\n";
-    }
-  }
-
-  h += "<h2>Run facts</h2>\n<table>";
-  h += "<tr><td>rampart</td><td>" +
-       html_escape(s.value("rampart_version", "")) + "</td></tr>";
-  h += "<tr><td>seeds</td><td>" + std::to_string(dem.value("seeds", 0)) +
-       "</td></tr>";
-  h += "<tr><td>particles per seed</td><td>" +
-       std::to_string(dem.value("particles_per_seed", 0)) + "</td></tr>";
-  h += "<tr><td>DEM wall-clock (all seeds)</td><td>" +
-       num(dem["seconds"], "%.1f") + " s</td></tr>";
-  if (st.contains("reused"))
-    h += "<tr><td>biaxial run</td><td>" +
-         std::string(st["reused"].get<bool>() ? "reused from the cache"
-                                              : "run now") +
-         "</td></tr>";
-  h += "</table>\n</body></html>\n";
+  append_head(s, &h);
+  append_inputs(resolved_case, &h);
+  append_strength(st, &h);
+  append_dem_k(dem, figures, &h);
+  append_friction_series(s, figures, &h);
+  append_comparison(s, &h);
+  append_mechanism(s, figures, &h);
+  append_maps(figures, &h);
+  append_design_check(s, &h);
+  append_run_facts(s, st, dem, &h);
   return h;
 }
 
