@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "rampart/base/angles.hpp"
 
 namespace rampart::dem {
 namespace {
@@ -40,7 +41,7 @@ double mobilised_friction_deg(double sigma1, double sigma3) {
   const double sum = sigma1 + sigma3;
   if (!(sum > 0)) return 0.0;
   const double ratio = std::clamp((sigma1 - sigma3) / sum, -1.0, 1.0);
-  return std::asin(ratio) * 180.0 / std::numbers::pi;
+  return deg(std::asin(ratio));
 }
 
 void summarise_biaxial_rows(const std::vector<BiaxialRow>& rows,

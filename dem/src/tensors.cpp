@@ -1,7 +1,8 @@
 #include "rampart/dem/tensors.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "rampart/base/angles.hpp"
 
 namespace rampart::dem {
 
@@ -14,8 +15,7 @@ Principal principal(const Tensor2& t) {
   p.major = mean + radius;
   p.minor = mean - radius;
   // tan(2 theta) = 2 s / (xx - yy) for the major direction.
-  double angle =
-      0.5 * std::atan2(2 * s, t.xx - t.yy) * 180.0 / std::numbers::pi;
+  double angle = deg(0.5 * std::atan2(2 * s, t.xx - t.yy));
   if (angle <= -90.0) angle += 180.0;
   p.angle_deg = angle;
   return p;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
+#include "rampart/base/angles.hpp"
 #include "rampart/dem/wall_scene.hpp"
 #include "rampart/packing/descriptors.hpp"
 #include "wall_scene_internal.hpp"
@@ -85,7 +85,7 @@ void summarise_rows(const std::vector<WallRow>& rows, WallSummary* s,
   }
   if (n > 0) {
     s->K_critical = k_sum / n;
-    s->delta_critical_deg = std::atan(t_sum / n) * 180.0 / std::numbers::pi;
+    s->delta_critical_deg = deg(std::atan(t_sum / n));
   }
   // Serviceability reference d/H = 0.5 %.
   constexpr double kTarget = 0.005;

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "rampart/base/angles.hpp"
+
 namespace rampart::dlo {
 
 int gcd(int a, int b) { return std::gcd(std::abs(a), std::abs(b)); }
@@ -261,12 +263,11 @@ bool DiscontinuityFactory::make(int a, int b, Discontinuity* d) const {
     const BoundaryEdge& e = problem_.edges[edge];
     if (e.kind == EdgeKind::kFree) return false;
     const bool smooth = e.kind == EdgeKind::kSymmetry;
-    d->tan_phi =
-        smooth ? 0.0 : std::tan(e.interface.friction_deg * M_PI / 180.0);
+    d->tan_phi = smooth ? 0.0 : std::tan(rad(e.interface.friction_deg));
     d->cohesion = smooth ? 0.0 : e.interface.adhesion;
     d->no_tension = !smooth && e.interface.no_tension;
   } else {
-    d->tan_phi = std::tan(problem_.soil.friction_deg * M_PI / 180.0);
+    d->tan_phi = std::tan(rad(problem_.soil.friction_deg));
     d->cohesion = problem_.soil.cohesion;
     d->no_tension = false;
   }

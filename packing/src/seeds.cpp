@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rampart/base/angles.hpp"
 #include "random.hpp"
 
 namespace rampart::packing {
@@ -114,7 +115,7 @@ std::vector<Vec2> grid_seeds(const Rect& d, int count, double jitter,
 // covering the domain; lattice points outside the domain are dropped.
 std::vector<Vec2> rotated_grid_seeds(const Rect& d, int count, double angle_deg,
                                      double jitter, Random& rng) {
-  const double angle = angle_deg * M_PI / 180.0;
+  const double angle = rad(angle_deg);
   const double block = std::sqrt(d.area() / count);
   const Vec2 centre{0.5 * (d.x0 + d.x1), 0.5 * (d.y0 + d.y1)};
   const double half_diag = 0.5 * std::hypot(d.width(), d.height());

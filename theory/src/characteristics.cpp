@@ -13,6 +13,7 @@
 #include <numbers>
 #include <vector>
 
+#include "rampart/base/angles.hpp"
 #include "rampart/theory/earth_pressure.hpp"
 
 namespace rampart::theory {
@@ -119,8 +120,8 @@ CharacteristicsResult sokolovskii(double phi_deg, double delta_deg,
   if (!valid_friction_angles(phi_deg, delta_deg, &r.message) ||
       !o.validate(&r.message))
     return r;
-  const double phi = phi_deg * std::numbers::pi / 180.0;
-  const double delta = delta_deg * std::numbers::pi / 180.0;
+  const double phi = rad(phi_deg);
+  const double delta = rad(delta_deg);
   Net n;
   n.s = std::sin(phi);
   n.t = std::tan(phi);

@@ -14,6 +14,10 @@ std::vector<Ec7Combination> da1_combinations() {
 }
 
 double design_friction_deg(double phi_k_deg, double gamma_phi) {
+  // The one conversion not done by rad() and deg(): those round
+  // x * pi / 180 and x * 180 / pi, this x * (pi / 180) and x / (pi / 180),
+  // and the reported design values (phi_d, delta_d and the K_p and ratios
+  // built on them) would move in their last digits.
   const double r = std::numbers::pi / 180.0;
   return std::atan(std::tan(phi_k_deg * r) / gamma_phi) / r;
 }

@@ -10,6 +10,7 @@
 
 #include "figures/cairo_render.hpp"
 #include "figures/map_frame.hpp"
+#include "rampart/base/angles.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -131,7 +132,7 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
     }
   }
   if (o.measured_angle_deg > 0) {
-    const double a = o.measured_angle_deg * M_PI / 180.0;
+    const double a = rad(o.measured_angle_deg);
     const double L = (f.x1 - f.x0) * 2;
     cairo_set_source_rgb(cr, 0.75, 0.0, 0.75);
     cairo_set_line_width(cr, 1.5);
@@ -140,7 +141,7 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
     cairo_stroke(cr);
   }
   if (o.rankine_angle_deg > 0) {
-    const double a = o.rankine_angle_deg * M_PI / 180.0;
+    const double a = rad(o.rankine_angle_deg);
     const double L = (f.x1 - f.x0) * 2;
     const double dash[] = {8, 5};
     cairo_set_dash(cr, dash, 2, 0);
@@ -177,7 +178,7 @@ double measured_rupture_angle_deg(const json& snap, double wall_displacement,
     sxx += x * x;
   }
   if (!(sxx > 0)) return std::numeric_limits<double>::quiet_NaN();
-  return std::atan(sxy / sxx) * 180.0 / M_PI;
+  return deg(std::atan(sxy / sxx));
 }
 
 std::string write_particle_map(const json& snapshot,

@@ -1,5 +1,6 @@
 // Degrees and radians: the case files and the reports speak degrees, the
-// formulas radians. Private to compare/.
+// formulas radians. Every conversion in the libraries goes through these two,
+// so one order of operations (x * pi / 180, x * 180 / pi) holds everywhere.
 #pragma once
 
 #include <numbers>
