@@ -26,6 +26,7 @@ set(RAMPART_TEST_LIBS rampart_compare)
 rampart_test(test_compare compare
   compare/test_case_file.cpp
   compare/test_output.cpp
+  compare/test_csv.cpp
   compare/test_cli.cpp
   compare/test_shipped_cases.cpp
   compare/test_small_strain_fit.cpp

@@ -7,13 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/output.hpp"
 
 namespace rampart::compare {
@@ -119,42 +119,6 @@ TEST_F(OutputTest, JsonIsPrettyWithTrailingNewline) {
   EXPECT_EQ(text, j.dump(2) + "\n");
   EXPECT_NE(text.find("\n  \"a\": 0.1"), std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(text), j);
-}
-
-TEST(Csv, RejectsWrongWidthAndEmptyHeader) {
-  EXPECT_THROW(CsvWriter({}), std::invalid_argument);
-  CsvWriter csv({"t", "x", "y"});
-  csv.add_row({0, 1, 2});
-  EXPECT_THROW(csv.add_row({1, 2}), std::invalid_argument);
-  EXPECT_THROW(csv.add_row({1, 2, 3, 4}), std::invalid_argument);
-  EXPECT_EQ(csv.rows(), 1u);
-  EXPECT_EQ(csv.str(), "t,x,y\n0,1,2\n");
-}
-
-TEST(Csv, DoublesRoundTrip) {
-  std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> mantissa(-1, 1);
-  std::uniform_int_distribution<int> exponent(-300, 300);
-  CsvWriter csv({"value"});
-  std::vector<double> values = {0.1 + 0.2, 1.0 / 3.0, 5e-324, -0.0, 1e22};
-  for (int i = 0; i < 1000; ++i) {
-    values.push_back(std::ldexp(mantissa(rng), exponent(rng)));
-  }
-  for (double v : values) csv.add_row({v});
-  std::istringstream lines(csv.str());
-  std::string line;
-  std::getline(lines, line);
-  EXPECT_EQ(line, "value");
-  for (double v : values) {
-    ASSERT_TRUE(std::getline(lines, line));
-    EXPECT_EQ(std::strtod(line.c_str(), nullptr), v) << line;
-  }
-  EXPECT_FALSE(std::getline(lines, line));
-}
-
-TEST(Csv, QuotesHeaderCellsThatNeedIt) {
-  CsvWriter csv({"d/H", "force, N", "say \"hi\""});
-  EXPECT_EQ(csv.str(), "d/H,\"force, N\",\"say \"\"hi\"\"\"\n");
 }
 
 TEST_F(OutputTest, CsvWritesAtomically) {

@@ -99,16 +99,6 @@ void sync_directory(const fs::path& dir) {
   ::close(fd);
 }
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
-
 }  // namespace
 
 std::string_view exit_code_name(ExitCode code) {
@@ -195,42 +185,6 @@ void write_json_atomic(const fs::path& path, const nlohmann::json& value) {
   write_file_atomic(path, value.dump(2, ' ', false,
                                      nlohmann::json::error_handler_t::replace) +
                               "\n");
-}
-
-CsvWriter::CsvWriter(std::vector<std::string> header)
-    : header_(std::move(header)) {
-  if (header_.empty()) {
-    throw std::invalid_argument("CsvWriter: the header has no columns");
-  }
-}
-
-void CsvWriter::add_row(const std::vector<double>& row) {
-  if (row.size() != header_.size()) {
-    throw std::invalid_argument("CsvWriter: row " + std::to_string(rows_ + 1) +
-                                " has " + std::to_string(row.size()) +
-                                " values, the header has " +
-                                std::to_string(header_.size()) + " columns");
-  }
-  for (std::size_t i = 0; i < row.size(); ++i) {
-    if (i > 0) body_ += ',';
-    body_ += format_number(row[i]);
-  }
-  body_ += '\n';
-  ++rows_;
-}
-
-std::string CsvWriter::str() const {
-  std::string text;
-  for (std::size_t i = 0; i < header_.size(); ++i) {
-    if (i > 0) text += ',';
-    text += csv_cell(header_[i]);
-  }
-  text += '\n';
-  return text + body_;
-}
-
-void CsvWriter::write(const fs::path& path) const {
-  write_file_atomic(path, str());
 }
 
 void prepare_output_dir(const fs::path& dir) {

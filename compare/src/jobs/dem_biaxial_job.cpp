@@ -7,6 +7,7 @@
 
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 
 namespace rampart::compare {

@@ -9,6 +9,7 @@
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 #include "rampart/theory/earth_pressure.hpp"
 

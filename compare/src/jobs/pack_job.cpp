@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/packing/chamfer.hpp"
 #include "rampart/packing/descriptors.hpp"
 #include "rampart/packing/imc.hpp"

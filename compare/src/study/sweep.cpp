@@ -8,9 +8,9 @@
 #include <map>
 #include <set>
 
-#include "core/csv_text.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/biaxial/biaxial_study.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "rampart/compare/pipeline/compare_job.hpp"
 #include "rampart/compare/pipeline/run_scene.hpp"

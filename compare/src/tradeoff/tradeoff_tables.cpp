@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <map>
 
-#include "core/csv_text.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/figures/plot.hpp"
 

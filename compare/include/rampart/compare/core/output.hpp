@@ -1,9 +1,9 @@
 // Output infrastructure shared by every rampart command: the exit-code
 // convention, the error types that carry it, and atomic file writing so a
-// killed run never leaves a truncated result behind (design.md section 4).
+// killed run never leaves a truncated result behind. CSV tables are in
+// csv.hpp.
 #pragma once
 
-#include <cstddef>
 #include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace rampart::compare {
 
@@ -85,30 +84,6 @@ void write_json_atomic(const std::filesystem::path& path,
 // The JSON in a file; nullopt when it is missing or does not parse (e.g.
 // a run's summary that was never written).
 std::optional<nlohmann::json> read_json_file(const std::filesystem::path& path);
-
-// A numeric table with a fixed header. Rows are formatted as they arrive so
-// long series do not keep doubles and text twice.
-class CsvWriter {
- public:
-  // Throws std::invalid_argument on an empty header.
-  explicit CsvWriter(std::vector<std::string> header);
-
-  // Throws std::invalid_argument if row.size() != columns().
-  void add_row(const std::vector<double>& row);
-
-  std::size_t columns() const { return header_.size(); }
-  std::size_t rows() const { return rows_; }
-  const std::vector<std::string>& header() const { return header_; }
-
-  // The whole table: header line then one line per row, '\n' terminated.
-  std::string str() const;
-  void write(const std::filesystem::path& path) const;
-
- private:
-  std::vector<std::string> header_;
-  std::string body_;
-  std::size_t rows_ = 0;
-};
 
 // Creates `dir` (and parents) if needed and removes an error.json left by an
 // earlier failed run, so a folder never shows a success and a failure at
