@@ -39,7 +39,9 @@ add_library(rampart_compare STATIC
   src/jobs/scene_groups.cpp
   src/jobs/strength_source.cpp
   src/jobs/voronoi_backfill.cpp
+  src/pipeline/compare_figures.cpp
   src/pipeline/compare_job.cpp
+  src/pipeline/dem_seeds.cpp
   src/pipeline/friction_series.cpp
   src/pipeline/run_scene.cpp
   src/study/study.cpp

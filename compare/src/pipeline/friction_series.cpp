@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rampart/base/angles.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/theory/characteristics.hpp"
 #include "rampart/theory/earth_pressure.hpp"
@@ -167,33 +168,30 @@ Plot delta_vs_wall_friction_plot(const std::vector<FrictionSeriesPoint>& points,
 
 std::string friction_series_csv(
     const std::vector<FrictionSeriesPoint>& points) {
-  std::string csv =
-      "condition,wall_friction,contact_friction,seeds,K_peak,K_peak_ci95_low,K_"
-      "peak_ci95_high,"
-      "tan_delta_peak,K_critical,K_critical_ci95_low,K_critical_ci95_high,"
-      "tan_delta_critical,tan_delta_critical_ci95_low,"
-      "tan_delta_critical_ci95_high,DLO_K_phi_crit\n";
+  std::string csv = csv_line(
+      {"condition", "wall_friction", "contact_friction", "seeds", "K_peak",
+       "K_peak_ci95_low", "K_peak_ci95_high", "tan_delta_peak", "K_critical",
+       "K_critical_ci95_low", "K_critical_ci95_high", "tan_delta_critical",
+       "tan_delta_critical_ci95_low", "tan_delta_critical_ci95_high",
+       "DLO_K_phi_crit"});
   for (const FrictionSeriesPoint& p : points) {
-    const double cells[] = {p.wall_friction,
-                            p.contact_friction,
-                            static_cast<double>(p.k_peak.n),
-                            p.k_peak.mean,
-                            p.k_peak.low(),
-                            p.k_peak.high(),
-                            p.tan_delta_peak.mean,
-                            p.k_critical.mean,
-                            p.k_critical.low(),
-                            p.k_critical.high(),
-                            p.tan_delta_critical.mean,
-                            p.tan_delta_critical.low(),
-                            p.tan_delta_critical.high(),
-                            p.dlo_K};
-    csv += p.condition;
-    for (double v : cells) {
-      csv += ',';
-      csv += format_number(v);
-    }
-    csv += "\n";
+    const double numbers[] = {p.wall_friction,
+                              p.contact_friction,
+                              static_cast<double>(p.k_peak.n),
+                              p.k_peak.mean,
+                              p.k_peak.low(),
+                              p.k_peak.high(),
+                              p.tan_delta_peak.mean,
+                              p.k_critical.mean,
+                              p.k_critical.low(),
+                              p.k_critical.high(),
+                              p.tan_delta_critical.mean,
+                              p.tan_delta_critical.low(),
+                              p.tan_delta_critical.high(),
+                              p.dlo_K};
+    std::vector<std::string> cells = {p.condition};
+    for (double v : numbers) cells.push_back(format_number(v));
+    csv += csv_line(cells);
   }
   return csv;
 }
