@@ -132,6 +132,7 @@ CompareState start(const Case& input, const fs::path& dir,
   CompareState s;
   s.c = input;
   s.c.set("scene.kind", std::string("compare"));
+  // Invalid input stops here, before any output exists.
   s.wall = dem_wall_options(s.c);
   s.from_biaxial = s.c.get_string("compare.phi_source") == "biaxial";
   if (s.from_biaxial) (void)dem_biaxial_options(biaxial_case_for(s.c));

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <utility>
 
 #include "pipeline/finished_run.hpp"
 #include "rampart/base/angles.hpp"
