@@ -16,8 +16,8 @@ struct FrictionSeriesPoint {
   std::string condition;     // "A" | "B"
   double wall_friction = 0;  // tan(delta_w), the wall's local friction
   // The friction of a wall-particle contact: Box2D mixes the two bodies'
-  // local frictions as sqrt(tan(delta_w) mu_particles) (b2MixFriction),
-  // the most any contact on the wall can mobilise.
+  // local frictions as sqrt(tan(delta_w) mu_particles) (b2MixFriction), the
+  // most any contact on the wall can mobilise.
   double contact_friction = 0;
   // Over the DEM seeds: K at peak with tan(delta) mobilised at that peak,
   // and K at critical state with tan(delta) mobilised there.

@@ -1,7 +1,6 @@
 // Output infrastructure shared by every rampart command: the exit-code
 // convention, the error types that carry it, and atomic file writing so a
-// killed run never leaves a truncated result behind. CSV tables are in
-// csv.hpp.
+// killed run never leaves a truncated result behind (docs/user-guide.md).
 #pragma once
 
 #include <exception>
