@@ -66,6 +66,12 @@ rampart_test(test_dlo dlo
 )
 target_include_directories(test_dlo PRIVATE ${CMAKE_SOURCE_DIR}/dlo/src)
 
+# Earth pressure theory alone (no engine, no comparison).
+set(RAMPART_TEST_LIBS rampart_theory)
+rampart_test(test_theory theory
+  theory/test_coefficient_table.cpp
+)
+
 set(RAMPART_TEST_LIBS rampart_dem)
 rampart_test(test_dem dem
   dem/test_engine.cpp

@@ -36,9 +36,9 @@ TEST(EarthPressure, ClosedFormsMatchHandComputedValues) {
     EXPECT_NEAR(theory::coulomb(phi, 0).Kp, theory::rankine(phi).Kp, 1e-12);
     EXPECT_NEAR(theory::powrie(phi, 0).Ka, theory::rankine(phi).Ka, 1e-12);
   }
-  std::string why;
+  Invalid why;
   EXPECT_FALSE(theory::valid_friction_angles(30, 31, &why));
-  EXPECT_NE(why.find("delta"), std::string::npos);
+  EXPECT_NE(why.message().find("delta"), std::string::npos);
   EXPECT_FALSE(theory::valid_friction_angles(90, 0, &why));
   EXPECT_TRUE(theory::valid_friction_angles(30, 30, &why));
 }

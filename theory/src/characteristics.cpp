@@ -97,18 +97,10 @@ bool wall(const Net& n, const Node& a, double psi_w, Node* out) {
 
 }  // namespace
 
-bool CharacteristicsOptions::validate(std::string* why) const {
-  if (surface_points < 2) {
-    if (why)
-      *why = "surface_points = " + std::to_string(surface_points) +
-             ": must be >= 2";
-    return false;
-  }
-  if (fan_lines < 1) {
-    if (why)
-      *why = "fan_lines = " + std::to_string(fan_lines) + ": must be >= 1";
-    return false;
-  }
+bool CharacteristicsOptions::validate(Invalid* why) const {
+  if (surface_points < 2)
+    return refuse(why, "surface_points", surface_points, "must be >= 2");
+  if (fan_lines < 1) return refuse(why, "fan_lines", fan_lines, "must be >= 1");
   return true;
 }
 
@@ -116,9 +108,11 @@ CharacteristicsResult sokolovskii(double phi_deg, double delta_deg,
                                   bool passive,
                                   const CharacteristicsOptions& o) {
   CharacteristicsResult r;
-  if (!valid_friction_angles(phi_deg, delta_deg, &r.message) ||
-      !o.validate(&r.message))
+  Invalid why;
+  if (!valid_friction_angles(phi_deg, delta_deg, &why) || !o.validate(&why)) {
+    r.message = why.message();
     return r;
+  }
   const double phi = phi_deg * std::numbers::pi / 180.0;
   const double delta = delta_deg * std::numbers::pi / 180.0;
   Net n;

@@ -5,17 +5,16 @@
 #include "rampart/base/angles.hpp"
 
 namespace rampart::theory {
-bool valid_friction_angles(double phi, double delta, std::string* why) {
-  if (!(phi > 0.0 && phi < 90.0)) {
-    if (why) *why = "phi = " + std::to_string(phi) + ": must be in (0, 90) deg";
-    return false;
-  }
-  if (!(delta >= 0.0 && delta <= phi)) {
-    if (why)
-      *why = "delta = " + std::to_string(delta) +
-             ": must be in [0, phi] deg (phi = " + std::to_string(phi) + ")";
-    return false;
-  }
+
+bool valid_friction_angles(double phi, double delta, Invalid* why) {
+  // std::to_string's six decimals are the values as the messages have
+  // always shown them.
+  if (!(phi > 0.0 && phi < 90.0))
+    return refuse(why, "phi", std::to_string(phi), "must be in (0, 90) deg");
+  if (!(delta >= 0.0 && delta <= phi))
+    return refuse(
+        why, "delta", std::to_string(delta),
+        "must be in [0, phi] deg (phi = " + std::to_string(phi) + ")");
   return true;
 }
 

@@ -22,8 +22,7 @@
 #include "rampart/compare/study/sweep.hpp"
 #include "rampart/compare/study/sweep_mpi.hpp"
 #include "rampart/compare/tradeoff/tradeoff.hpp"
-#include "rampart/theory/characteristics.hpp"
-#include "rampart/theory/earth_pressure.hpp"
+#include "rampart/theory/coefficient_table.hpp"
 
 namespace rc = rampart::compare;
 namespace fs = std::filesystem;
@@ -605,40 +604,26 @@ int main(int argc, char** argv) {
   }
   if (*theory) {
     return guarded(std::nullopt, [&] {
-      std::string why;
-      if (!rampart::theory::valid_friction_angles(theory_phi, theory_delta,
-                                                  &why))
-        throw rc::InputError((why[0] == 'p' ? "--phi: " : "--delta: ") + why);
-      if (!theory_net.validate(&why))
-        throw rc::InputError(why[0] == 's' ? "--surface-points: " + why
-                                           : "--fan-lines: " + why);
-      const rampart::theory::EarthPressure r =
-          rampart::theory::rankine(theory_phi);
-      const rampart::theory::EarthPressure c =
-          rampart::theory::coulomb(theory_phi, theory_delta);
-      const rampart::theory::EarthPressure p =
-          rampart::theory::powrie(theory_phi, theory_delta);
-      const auto kp = rampart::theory::characteristics_convergence(
-          theory_phi, theory_delta, true, theory_net);
-      const auto ka = rampart::theory::characteristics_convergence(
-          theory_phi, theory_delta, false, theory_net);
-      if (!kp.coarse.ok || !ka.coarse.ok)
-        throw rc::SolveError(kp.coarse.ok ? ka.coarse.message
-                                          : kp.coarse.message);
-      nlohmann::json out = {
-          {"phi", theory_phi},
-          {"delta", theory_delta},
-          {"component", "normal"},
-          {"rankine", {{"Kp", r.Kp}, {"Ka", r.Ka}}},
-          {"coulomb", {{"Kp", c.Kp}, {"Ka", c.Ka}}},
-          {"powrie", {{"Kp", p.Kp}, {"Ka", p.Ka}}},
-          {"sokolovskii",
-           {{"Kp", kp.coarse.K},
-            {"Ka", ka.coarse.K},
-            {"surface_points", theory_net.surface_points},
-            {"fan_lines", theory_net.fan_lines},
-            {"Kp_change_on_refinement", kp.relative_change},
-            {"Ka_change_on_refinement", ka.relative_change}}}};
+      rampart::theory::CoefficientTableOptions to;
+      to.phi = theory_phi;
+      to.delta = theory_delta;
+      to.net = theory_net;
+      const rampart::theory::CoefficientTable t =
+          rampart::theory::coefficient_table(to);
+      if (t.status.kind ==
+          rampart::theory::CoefficientTableStatus::Kind::kInvalidInput) {
+        static const std::map<std::string, std::string> option = {
+            {"phi", "--phi"},
+            {"delta", "--delta"},
+            {"surface_points", "--surface-points"},
+            {"fan_lines", "--fan-lines"}};
+        throw rc::InputError(option.at(t.status.invalid.field) + ": " +
+                             t.status.invalid.message());
+      }
+      if (!t.status.ok()) throw rc::SolveError(t.status.message);
+      const nlohmann::json out = rampart::theory::coefficient_table_json(t);
+      const double kp_change = t.Kp_change_on_refinement,
+                   ka_change = t.Ka_change_on_refinement;
       if (theory_json) {
         std::cout << out.dump(2) << "\n";
         return;
@@ -652,8 +637,8 @@ int main(int argc, char** argv) {
       std::printf(
           "sokolovskii net %d x %d; doubling it changes Kp by %.1e, Ka by "
           "%.1e (relative)\n",
-          theory_net.surface_points, theory_net.fan_lines, kp.relative_change,
-          ka.relative_change);
+          theory_net.surface_points, theory_net.fan_lines, kp_change,
+          ka_change);
     });
   }
   if (*dem_wall) {

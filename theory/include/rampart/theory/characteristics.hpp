@@ -30,13 +30,17 @@
 
 #include <string>
 
+#include "rampart/base/invalid.hpp"
+
 namespace rampart::theory {
 
 struct CharacteristicsOptions {
   int surface_points = 200;  // characteristics from the surface (the
                              // other family), >= 2
   int fan_lines = 100;       // fan characteristics at the wall top, >= 1
-  bool validate(std::string* why) const;
+
+  // Fields "surface_points", "fan_lines".
+  bool validate(Invalid* why = nullptr) const;
 };
 
 struct CharacteristicsResult {

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "rampart/base/invalid.hpp"
+
 namespace rampart::theory {
 
 struct EarthPressure {
@@ -13,9 +15,10 @@ struct EarthPressure {
   double Ka = 0.0;
 };
 
-// Checks 0 < phi < 90 and 0 <= delta <= phi; the message names the
-// argument and the rule.
-bool valid_friction_angles(double phi_deg, double delta_deg, std::string* why);
+// Checks 0 < phi < 90 and 0 <= delta <= phi; *why names the field ("phi"
+// or "delta"), its value and the rule.
+bool valid_friction_angles(double phi_deg, double delta_deg,
+                           Invalid* why = nullptr);
 
 // Rankine (smooth wall; delta is not used): (1 +- sin phi) / (1 -+ sin phi).
 EarthPressure rankine(double phi_deg);
