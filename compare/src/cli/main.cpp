@@ -553,13 +553,15 @@ int main(int argc, char** argv) {
         return;
       }
       if (sweep_mpi) {
-        const nlohmann::json r = rc::run_sweep_mpi(study, dir, sweep_retry);
+        const nlohmann::json r =
+            rc::run_sweep_mpi(study, dir, sweep_retry, rc::run_study_scene);
         if (!r.contains("rank")) report(r, dir, sweep_json);  // rank 0 only
         return;
       }
       rc::SweepOptions o;
       o.jobs = sweep_jobs;
       o.retry_failed = sweep_retry;
+      o.run_case = rc::run_study_scene;
       if (!sweep_shard.empty()) o.shard = rc::parse_shard(sweep_shard);
       report(rc::run_sweep(study, dir, o), dir, sweep_json);
     });

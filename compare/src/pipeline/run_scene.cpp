@@ -24,4 +24,16 @@ nlohmann::json run_scene(const Case& c, const std::filesystem::path& dir) {
       "scene.kind");
 }
 
+void run_study_scene(const Case& c, const std::filesystem::path& dir,
+                     const std::filesystem::path& study_out) {
+  if (c.get_string("scene.kind") != "compare") {
+    (void)run_scene(c, dir);
+    return;
+  }
+  CompareRunOptions o;
+  o.jobs = 1;
+  o.cache = study_out / "cache";
+  (void)run_compare_job(c, dir, o);
+}
+
 }  // namespace rampart::compare

@@ -7,13 +7,12 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "core/csv_text.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/biaxial/biaxial_study.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
-#include "rampart/compare/pipeline/compare_job.hpp"
-#include "rampart/compare/pipeline/run_scene.hpp"
 #include "study/study_report.hpp"
 
 namespace rampart::compare {
@@ -117,7 +116,8 @@ std::vector<std::size_t> pending_cases(
   return out_list;
 }
 
-void run_study_case(const StudyCase& c, const fs::path& out) {
+void run_study_case(const StudyCase& c, const fs::path& out,
+                    const CaseRunner& run) {
   const fs::path dir = run_dir(out, c);
   std::error_code ec;
   fs::remove_all(dir, ec);
@@ -126,16 +126,7 @@ void run_study_case(const StudyCase& c, const fs::path& out) {
   if (std::freopen((dir / "run.log").c_str(), "w", stderr) == nullptr)
     throw OutputError((dir / "run.log").string() + ": cannot write");
   const auto start = std::chrono::steady_clock::now();
-  if (c.resolved.get_string("scene.kind") == "compare") {
-    // One process per run (the sweep's workers are the parallelism), and
-    // one biaxial cache for the whole study.
-    CompareRunOptions o;
-    o.jobs = 1;
-    o.cache = out / "cache";
-    (void)run_compare_job(c.resolved, dir, o);
-  } else {
-    (void)run_scene(c.resolved, dir);
-  }
+  run(c.resolved, dir, out);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
@@ -164,6 +155,8 @@ void record_run(const fs::path& out, const StudyCase& c, int exit_code,
 
 json run_sweep(const Study& study, const fs::path& out,
                const SweepOptions& options) {
+  if (!options.run_case)
+    throw std::invalid_argument("run_sweep: no case runner");
   prepare_output_dir(out);
   std::optional<std::vector<std::size_t>> subset;
   if (options.shard) subset = shard_cases(study.cases.size(), *options.shard);
@@ -183,7 +176,8 @@ json run_sweep(const Study& study, const fs::path& out,
   std::vector<int> attempts;
   for (std::size_t k : todo) {
     attempts.push_back(next_attempt(out, study.cases[k]));
-    tasks.push_back([&, k] { run_study_case(study.cases[k], out); });
+    tasks.push_back(
+        [&, k] { run_study_case(study.cases[k], out, options.run_case); });
   }
   auto progress = [&] {
     if (options.quiet) return;

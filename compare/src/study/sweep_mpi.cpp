@@ -7,10 +7,10 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
+#include <stdexcept>
 #include <thread>
 
 #include "rampart/compare/core/worker_pool.hpp"
-#include "rampart/compare/study/sweep.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -45,8 +45,9 @@ struct Child {
   std::size_t index = 0;
 };
 
-Child start_child(const StudyCase& c, const fs::path& out, std::size_t k) {
-  return {start_child_task([&] { run_study_case(c, out); }), k};
+Child start_child(const StudyCase& c, const fs::path& out, std::size_t k,
+                  const CaseRunner& run) {
+  return {start_child_task([&] { run_study_case(c, out, run); }), k};
 }
 
 json outcome_json(const TaskOutcome& o) {
@@ -55,7 +56,7 @@ json outcome_json(const TaskOutcome& o) {
 }
 
 json coordinate(const Study& study, const fs::path& out, bool retry_failed,
-                int ranks) {
+                int ranks, const CaseRunner& run) {
   prepare_output_dir(out);
   std::deque<std::size_t> queue;
   for (std::size_t k : pending_cases(study, out, retry_failed))
@@ -93,7 +94,8 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
     bool idle = true;
     // Rank 0's own run.
     if (!own) {
-      if (const auto k = next()) own = start_child(study.cases[*k], out, *k);
+      if (const auto k = next())
+        own = start_child(study.cases[*k], out, *k, run);
     }
     if (own) {
       int status = 0;
@@ -143,7 +145,8 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
   return summary;
 }
 
-json work(const Study& study, const fs::path& out, int rank) {
+json work(const Study& study, const fs::path& out, int rank,
+          const CaseRunner& run) {
   json result = {{"index", -1}};
   std::size_t ran = 0;
   while (true) {
@@ -156,7 +159,7 @@ json work(const Study& study, const fs::path& out, int rank) {
       continue;
     }
     const std::size_t k = a.at("index").get<std::size_t>();
-    const Child ch = start_child(study.cases[k], out, k);
+    const Child ch = start_child(study.cases[k], out, k, run);
     int status = 0;
     waitpid(ch.task.pid, &status, 0);
     result = outcome_json(finish_child_task(ch.task, status));
@@ -168,7 +171,9 @@ json work(const Study& study, const fs::path& out, int rank) {
 
 }  // namespace
 
-json run_sweep_mpi(const Study& study, const fs::path& out, bool retry_failed) {
+json run_sweep_mpi(const Study& study, const fs::path& out, bool retry_failed,
+                   const CaseRunner& run) {
+  if (!run) throw std::invalid_argument("run_sweep_mpi: no case runner");
   // The PMPI_ names: the sequential MUMPS that Ipopt links exports stubs
   // named MPI_Init, MPI_Comm_rank and MPI_Finalize, which would otherwise
   // shadow OpenMPI's (the profiling names are OpenMPI's alone).
@@ -180,8 +185,8 @@ json run_sweep_mpi(const Study& study, const fs::path& out, bool retry_failed) {
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   json result;
   try {
-    result = rank == 0 ? coordinate(study, out, retry_failed, ranks)
-                       : work(study, out, rank);
+    result = rank == 0 ? coordinate(study, out, retry_failed, ranks, run)
+                       : work(study, out, rank, run);
   } catch (...) {
     // One rank's error (e.g. an unwritable folder) ends the whole job
     // rather than leaving the others waiting for it.

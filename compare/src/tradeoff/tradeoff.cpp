@@ -17,6 +17,7 @@
 #include "rampart/compare/core/worker_pool.hpp"
 #include "rampart/compare/jobs/dlo_job.hpp"
 #include "rampart/compare/jobs/strength_source.hpp"
+#include "rampart/compare/pipeline/run_scene.hpp"
 #include "rampart/compare/study/study.hpp"
 #include "rampart/compare/study/sweep.hpp"
 #include "rampart/theory/characteristics.hpp"
@@ -216,6 +217,7 @@ class Tradeoff {
     o.quiet = options_.quiet;
     o.collect = false;
     o.may_start = std::move(gate);
+    o.run_case = run_study_scene;
     (void)run_sweep(study_of(cases), out_, o);
   }
 

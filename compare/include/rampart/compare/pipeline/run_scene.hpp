@@ -13,4 +13,11 @@ namespace rampart::compare {
 // for a scene.kind with no runner).
 nlohmann::json run_scene(const Case& c, const std::filesystem::path& dir);
 
+// One run of a study (a sweep's CaseRunner, study/sweep.hpp): run_scene,
+// except that a comparison runs in one process (the sweep's workers are
+// the parallelism) with one biaxial cache for the whole study,
+// STUDY_OUT/cache.
+void run_study_scene(const Case& c, const std::filesystem::path& dir,
+                     const std::filesystem::path& study_out);
+
 }  // namespace rampart::compare

@@ -33,10 +33,19 @@ std::vector<std::size_t> pending_cases(
     const Study& study, const std::filesystem::path& out, bool retry_failed,
     const std::optional<std::vector<std::size_t>>& subset = std::nullopt);
 
+// Runs one resolved case into its run folder `dir`; `study_out` is the
+// study's folder, for what its runs share (a cache). The study room runs
+// no scene itself: whoever starts a sweep passes the runner (the
+// pipeline's run_study_scene).
+using CaseRunner =
+    std::function<void(const Case& c, const std::filesystem::path& dir,
+                       const std::filesystem::path& study_out)>;
+
 // Runs one case in this process: clears its folder, sends the scene's
-// stderr to run.log there, runs the scene. Throws its errors (for a
-// worker process to turn into its exit code).
-void run_study_case(const StudyCase& c, const std::filesystem::path& out);
+// stderr to run.log there, runs the scene with `run`. Throws its errors
+// (for a worker process to turn into its exit code).
+void run_study_case(const StudyCase& c, const std::filesystem::path& out,
+                    const CaseRunner& run);
 
 // Records how a run ended (run.json, written atomically), with the run's
 // own wall-clock from the timing.json run_study_case left (none for a run
@@ -58,12 +67,14 @@ struct SweepOptions {
   // so a later sweep runs it). The summary counts them as "not_started".
   std::function<bool(const StudyCase&)> may_start;
   bool collect = true;  // assemble study.csv and the report afterwards
+  CaseRunner run_case;  // runs each case; required
 };
 
 // Runs what is pending with `jobs` worker processes, a progress line on
 // stderr after each run (done/total, failures, time left); then, unless
 // sharded (or options.collect is false), collects the study. Returns
-// {"cases", "ran", "done", "failed", "not_started"}.
+// {"cases", "ran", "done", "failed", "not_started"}. Without
+// options.run_case: std::invalid_argument.
 nlohmann::json run_sweep(const Study& study, const std::filesystem::path& out,
                          const SweepOptions& options);
 

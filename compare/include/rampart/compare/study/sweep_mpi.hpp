@@ -11,14 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include "rampart/compare/study/study.hpp"
+#include "rampart/compare/study/sweep.hpp"
 
 namespace rampart::compare {
 
 // Initialises and finalises MPI itself. Returns on every rank; rank 0's
 // result is the sweep summary ({"cases", "ran", "done", "failed",
-// "ranks"}), the other ranks' {"rank": r, "ran": n}.
+// "ranks"}), the other ranks' {"rank": r, "ran": n}. Every rank runs its
+// cases with `run` (sweep.hpp); without one: std::invalid_argument.
 nlohmann::json run_sweep_mpi(const Study& study,
                              const std::filesystem::path& out,
-                             bool retry_failed);
+                             bool retry_failed, const CaseRunner& run);
 
 }  // namespace rampart::compare
