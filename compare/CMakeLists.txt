@@ -57,7 +57,23 @@ target_link_libraries(rampart_compare
          nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO MPI::MPI_CXX)
 
-add_executable(rampart src/cli/main.cpp)
+add_executable(rampart
+  src/cli/main.cpp
+  src/cli/command.cpp
+  src/cli/case_options.cpp
+  src/cli/run_command.cpp
+  src/cli/pack_command.cpp
+  src/cli/compare_command.cpp
+  src/cli/sweep_command.cpp
+  src/cli/tradeoff_command.cpp
+  src/cli/dem_wall_command.cpp
+  src/cli/dem_biaxial_command.cpp
+  src/cli/dem_biaxial_study_command.cpp
+  src/cli/theory_command.cpp
+  src/cli/dlo_wall_command.cpp
+  src/cli/dlo_blocks_command.cpp
+  src/cli/dlo_footing_command.cpp
+)
 target_link_libraries(rampart PRIVATE rampart_compare CLI11::CLI11)
 target_include_directories(rampart PRIVATE src)
 set_target_properties(rampart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

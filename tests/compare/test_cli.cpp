@@ -191,6 +191,22 @@ TEST(Cli, DloFootingGivesPrandtl) {
               1.0, 0.01);
 }
 
+// The footing is a scene like the others: `rampart run` of a dlo-footing
+// case gives the same Prandtl check, and writes the resolved case.
+TEST(Cli, RunDispatchesDloFootingCases) {
+  const fs::path dir = fresh_dir("footing_case");
+  fs::create_directories(dir);
+  const fs::path file = dir / "footing.toml";
+  std::ofstream(file) << "[scene]\nkind = \"dlo-footing\"\n[dlo]\nnodes = "
+                         "300\n[footing]\ndepth = 1.5\nextent = 2.5\n";
+  const fs::path out = dir / "out";
+  const CliRun r = rampart("run " + file.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out / "case.resolved.toml"));
+  EXPECT_NEAR(read_json(out / "summary.json")["Nc"].get<double>() / (2 + M_PI),
+              1.0, 0.01);
+}
+
 // A small passive wall (6 particle sizes high) runs end to end; bad case
 // values exit 2 naming the key.
 TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {

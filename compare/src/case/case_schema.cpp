@@ -52,7 +52,7 @@ FieldSpec reals(std::string_view key, std::vector<double> def, Rule rule,
 // clang-format off
 std::vector<FieldSpec> build_schema() {
   return {
-    text("scene.kind", "wall", one_of({"wall", "biaxial", "pack", "dlo-wall", "dlo-blocks", "compare"}), "which scene the case runs"),
+    text("scene.kind", "wall", one_of({"wall", "biaxial", "pack", "dlo-wall", "dlo-blocks", "dlo-footing", "compare"}), "which scene the case runs"),
     integer("scene.seed", 1, at_least(0), "every random choice derives from it"),
 
     text("particles.shape", "dodecagon", one_of({"disc", "dodecagon", "hexagon", "ngon", "voronoi"}), "particle shape"),
@@ -136,6 +136,14 @@ std::vector<FieldSpec> build_schema() {
     real("blocks.cohesion", 0.0, at_least(0), "Pa; cohesion of the block interfaces"),
     real("blocks.base_friction", -1.0, below(10), "-; friction coefficient of the base and the condition B edge, < 0: particles.friction"),
     real("blocks.surcharge", 0.0, at_least(0), "Pa; load on the blocks' top edges"),
+
+    real("footing.breadth", 2.0, above(0), "m; full width of the strip footing (scene dlo-footing; the DLO models half of it)"),
+    real("footing.depth", 2.0, above(0), "m; depth of the soil block under the footing"),
+    real("footing.extent", 3.0, above(0), "m; soil beyond the footing edge"),
+    real("footing.cohesion", 1.0, at_least(0), "Pa; soil cohesion (phi = 0 needs cohesion > 0)"),
+    real("footing.phi", 0.0, range(closed(0), open(90)), "deg; soil friction angle"),
+    real("footing.gamma", 0.0, at_least(0), "N/m3; soil unit weight, 0: weightless (Prandtl's N_c = 2 + pi)"),
+    boolean("footing.rough", true, "footing-soil interface: adhesion c (rough) or none (smooth)"),
 
     text("compare.phi_source", "biaxial", one_of({"biaxial", "value"}), "where the friction angle for theory comes from"),
     real("compare.phi", 30.0, range(open(0), open(90)), "deg; used when phi_source = \"value\""),

@@ -151,9 +151,22 @@ nlohmann::json run_dlo_wall_job(const Case& c,
   return s;
 }
 
-nlohmann::json run_dlo_footing_job(const dlo::FootingOptions& f,
-                                   const dlo::DloOptions& o,
+dlo::FootingOptions dlo_footing_options(const Case& c) {
+  dlo::FootingOptions f;
+  f.breadth = c.get_double("footing.breadth");
+  f.depth = c.get_double("footing.depth");
+  f.extent = c.get_double("footing.extent");
+  f.soil.cohesion = c.get_double("footing.cohesion");
+  f.soil.friction_deg = c.get_double("footing.phi");
+  f.soil.unit_weight = c.get_double("footing.gamma");
+  f.rough = c.get_bool("footing.rough");
+  return f;
+}
+
+nlohmann::json run_dlo_footing_job(const Case& c,
                                    const std::filesystem::path& dir) {
+  const dlo::FootingOptions f = dlo_footing_options(c);
+  const dlo::DloOptions o = dlo_solver_options(c);
   std::string why;
   if (!f.validate(&why)) throw InputError(why, "footing");
   if (!o.validate(&why)) throw InputError(why, "dlo");
@@ -168,7 +181,7 @@ nlohmann::json run_dlo_footing_job(const dlo::FootingOptions& f,
   s["cohesion"] = f.soil.cohesion;
   s["phi"] = f.soil.friction_deg;
   if (f.soil.cohesion > 0) s["Nc"] = load / (f.soil.cohesion * f.breadth);
-  write_outputs(p, r, s, dir, nullptr);
+  write_outputs(p, r, s, dir, &c);
   return s;
 }
 

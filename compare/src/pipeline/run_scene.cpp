@@ -16,11 +16,12 @@ nlohmann::json run_scene(const Case& c, const std::filesystem::path& dir) {
   if (kind == "wall") return run_dem_wall_job(c, dir);
   if (kind == "biaxial") return run_dem_biaxial_job(c, dir);
   if (kind == "dlo-blocks") return run_dlo_blocks_job(c, dir);
+  if (kind == "dlo-footing") return run_dlo_footing_job(c, dir);
   if (kind == "compare") return run_compare_job(c, dir);
   throw InputError(
       "scene.kind = \"" + kind +
           "\": this scene is not available (available: pack, dlo-wall, "
-          "dlo-blocks, wall, biaxial, compare)",
+          "dlo-blocks, dlo-footing, wall, biaxial, compare)",
       "scene.kind");
 }
 

@@ -1,5 +1,5 @@
-// The `dlo-wall` scene and the DLO footing check: problem from the
-// inputs, DLO solve, summary.json, mechanism.json, mechanism.svg.
+// The `dlo-wall` and `dlo-footing` scenes: problem from the case,
+// DLO solve, summary.json, mechanism.json, mechanism.svg, case.resolved.toml.
 #pragma once
 
 #include <filesystem>
@@ -33,9 +33,14 @@ double earth_pressure_coefficient(const dlo::WallOptions& wall,
 nlohmann::json run_dlo_wall_job(const Case& c,
                                 const std::filesystem::path& dir);
 
-// Strip footing on the surface: N_c = q_f / c from the collapse load.
-nlohmann::json run_dlo_footing_job(const dlo::FootingOptions& footing,
-                                   const dlo::DloOptions& options,
+// The strip footing of a case (footing.*; scene.kind "dlo-footing").
+dlo::FootingOptions dlo_footing_options(const Case& c);
+
+// Strip footing on the surface, solved with the case's dlo.* settings:
+// N_c = q_f / c from the collapse load. Writes the outputs of
+// run_dlo_wall_job; throws InputError for a footing or solver setting the
+// DLO refuses, SolveError (exit 3) for an LP with no optimum.
+nlohmann::json run_dlo_footing_job(const Case& c,
                                    const std::filesystem::path& dir);
 
 }  // namespace rampart::compare

@@ -1,0 +1,67 @@
+// What every subcommand of the command line is made of, and the helpers
+// they share: the options every command spells the same way (--out,
+// --set, --json, the case file), the summary report, and the error.json a
+// failed command leaves behind.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rampart/compare/case/case_file.hpp"
+
+namespace rampart::cli {
+
+// One leaf subcommand, as main() runs it once the arguments are parsed.
+struct Command {
+  CLI::App* app = nullptr;  // chosen when *app after parsing
+  // Where a failure leaves error.json; nullopt: nowhere (no output folder).
+  std::function<std::optional<std::filesystem::path>()> out_dir;
+  // The command's body; it throws, and main() maps the exception to the
+  // exit code (rampart/compare/core/output.hpp).
+  std::function<void()> run;
+};
+
+// A subcommand grouping others ("dem", "dlo", "bench"): one of them must
+// be given.
+CLI::App* add_group(CLI::App& parent, const std::string& name,
+                    const std::string& help);
+
+// --out DIR.
+CLI::Option* add_out_option(CLI::App* app, std::string* out,
+                            const std::string& help = "output folder");
+// --set key.path=value (repeatable).
+CLI::Option* add_set_option(CLI::App* app, std::vector<std::string>* set);
+// --json: the summary on stdout.
+CLI::Option* add_json_flag(CLI::App* app, bool* json);
+
+// The options of a scene run from a case file: --case F (required),
+// --set k=v..., --out DIR (required), --json, in that order.
+struct CaseFileArgs {
+  std::string case_path, out;
+  std::vector<std::string> overrides;
+  bool json = false;
+};
+void add_case_file_options(CLI::App* app, CaseFileArgs* args);
+
+// The case file with the --set overrides; an empty path is the built-in
+// default comparison (cases/compare.toml).
+compare::Case load_case_or_default(const std::string& path,
+                                   const std::vector<std::string>& overrides);
+
+// The summary on stdout when --json was given; the folder on stderr.
+void report(const nlohmann::json& summary, const std::filesystem::path& dir,
+            bool json);
+
+// Prints the failure on stderr ("rampart: invalid input: ..." for an
+// InputError), leaves error.json in `out_dir` when there is one, and
+// returns the exit code.
+int report_failure(const std::exception& e,
+                   const std::optional<std::filesystem::path>& out_dir);
+
+}  // namespace rampart::cli

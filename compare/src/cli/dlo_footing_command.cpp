@@ -1,0 +1,44 @@
+// rampart dlo footing [options] --out DIR [--json]: the bearing capacity
+// of a strip footing (the Prandtl check), as the case of a `dlo-footing`
+// scene built from the options.
+#include <memory>
+
+#include "cli/case_options.hpp"
+#include "cli/commands.hpp"
+#include "rampart/compare/jobs/dlo_job.hpp"
+
+namespace rampart::cli {
+namespace {
+
+struct DloFootingArgs {
+  CaseOptionValues options;
+  std::string out;
+  bool json = false;
+};
+
+void run_dlo_footing(const DloFootingArgs& a) {
+  try {
+    compare::Case c;
+    c.set("scene.kind", std::string("dlo-footing"));
+    apply_case_options("dlo footing", a.options, &c);
+    c.validate();
+    report(compare::run_dlo_footing_job(c, a.out), a.out, a.json);
+  } catch (const compare::InputError& e) {
+    throw with_option_names("dlo footing", e);
+  }
+}
+
+}  // namespace
+
+Command add_dlo_footing_command(CLI::App& dlo) {
+  auto a = std::make_shared<DloFootingArgs>();
+  CLI::App* footing = dlo.add_subcommand(
+      "footing", "strip footing bearing capacity (validation)");
+  add_case_options(footing, "dlo footing", &a->options);
+  add_out_option(footing, &a->out)->required();
+  add_json_flag(footing, &a->json);
+  return {footing, [a] { return std::filesystem::path(a->out); },
+          [a] { run_dlo_footing(*a); }};
+}
+
+}  // namespace rampart::cli

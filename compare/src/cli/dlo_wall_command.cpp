@@ -1,0 +1,54 @@
+// rampart dlo wall --phi DEG --delta DEG --height H --condition A|B
+//   --mode passive|active [options] --out DIR [--json]: the continuum DLO
+// of a wall, as the case of a `dlo-wall` scene built from the options.
+#include <memory>
+
+#include "cli/case_options.hpp"
+#include "cli/commands.hpp"
+#include "rampart/compare/jobs/dlo_job.hpp"
+
+namespace rampart::cli {
+namespace {
+
+struct DloWallArgs {
+  CaseOptionValues options;
+  std::string out;
+  bool json = false;
+};
+
+compare::Case dlo_wall_case(const DloWallArgs& a) {
+  CaseOptionValues options = a.options;
+  // No positive --width: 4 x --height, as the help says (the case's own
+  // default would be wall.width_ratio x height, written as 0).
+  std::optional<double>& width = options["--width"].real;
+  if (!(width.value_or(0.0) > 0)) width = 4.0 * *options["--height"].real;
+  compare::Case c;
+  c.set("scene.kind", std::string("dlo-wall"));
+  apply_case_options("dlo wall", options, &c);
+  c.validate();
+  return c;
+}
+
+void run_dlo_wall(const DloWallArgs& a) {
+  try {
+    report(compare::run_dlo_wall_job(dlo_wall_case(a), a.out), a.out, a.json);
+  } catch (const compare::InputError& e) {
+    throw with_option_names("dlo wall", e);
+  }
+}
+
+}  // namespace
+
+Command add_dlo_wall_command(CLI::App& dlo) {
+  auto a = std::make_shared<DloWallArgs>();
+  CLI::App* wall = dlo.add_subcommand(
+      "wall", "earth pressure on a vertical wall: K, mechanism");
+  add_case_options(wall, "dlo wall", &a->options);
+  wall->get_option("--adaptive")->excludes(wall->get_option("--full"));
+  add_out_option(wall, &a->out)->required();
+  add_json_flag(wall, &a->json);
+  return {wall, [a] { return std::filesystem::path(a->out); },
+          [a] { run_dlo_wall(*a); }};
+}
+
+}  // namespace rampart::cli

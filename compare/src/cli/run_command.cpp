@@ -1,0 +1,54 @@
+// rampart run [CASE.toml] [--out DIR] [--set k=v]... [--json]: the scene a
+// case file describes (its scene.kind).
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "rampart/compare/case/default_case.hpp"
+#include "rampart/compare/pipeline/run_scene.hpp"
+
+namespace rampart::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunArgs {
+  std::string case_path;  // empty: the built-in default comparison
+  std::string out;        // empty: out/<case name>
+  std::vector<std::string> overrides;
+  bool json = false;
+};
+
+fs::path out_dir_of(const RunArgs& a) {
+  if (!a.out.empty()) return a.out;
+  const std::string name = a.case_path.empty()
+                               ? std::string(rampart::kDefaultCaseName)
+                               : fs::path(a.case_path).stem().string();
+  return fs::path("out") / name;
+}
+
+void run_case(const RunArgs& a) {
+  const fs::path dir = out_dir_of(a);
+  const compare::Case c = load_case_or_default(a.case_path, a.overrides);
+  const nlohmann::json s = compare::run_scene(c, dir);
+  report(s, dir, a.json);
+  if (s.value("scene", "") == "compare")
+    std::cerr << "rampart: report: " << (dir / "report.html").string() << "\n";
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand(
+      "run", "run the scene a case file describes (its scene.kind)");
+  run->add_option("case", a->case_path,
+                  "case file (TOML); none: the built-in default comparison "
+                  "(cases/compare.toml)");
+  add_out_option(run, &a->out, "output folder (default out/<case name>)");
+  add_set_option(run, &a->overrides);
+  add_json_flag(run, &a->json);
+  return {run, [a] { return out_dir_of(*a); }, [a] { run_case(*a); }};
+}
+
+}  // namespace rampart::cli

@@ -1,0 +1,100 @@
+// rampart sweep STUDY --out DIR [--jobs N] [--retry-failed]
+//   [--shard i/n | --collect | --emit-slurm | --mpi] [--json]:
+// a parameter study, run here, by MPI ranks or as a Slurm job array, each
+// case with the pipeline's runner.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "rampart/compare/core/output.hpp"
+#include "rampart/compare/pipeline/run_scene.hpp"
+#include "rampart/compare/study/study.hpp"
+#include "rampart/compare/study/sweep.hpp"
+#include "rampart/compare/study/sweep_mpi.hpp"
+
+namespace rampart::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace rc = rampart::compare;
+
+struct SweepArgs {
+  std::string study, out, shard;
+  int jobs = 0;
+  bool retry_failed = false, collect = false, emit_slurm = false, mpi = false,
+       json = false;
+};
+
+// DIR/sweep.sbatch: the study as a Slurm job array of this binary.
+void emit_slurm(const rc::Study& study, const SweepArgs& a) {
+  const fs::path dir = a.out;
+  rc::prepare_output_dir(dir);
+  fs::create_directories(dir / "slurm");
+  const fs::path script = dir / "sweep.sbatch";
+  rc::write_file_atomic(script,
+                        rc::slurm_script(study, a.study, dir,
+                                         fs::read_symlink("/proc/self/exe")));
+  fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec,
+                  fs::perm_options::add);
+  std::cerr << "rampart: wrote " << script.string() << " ("
+            << study.cases.size() << " cases)\n";
+}
+
+void run_sweep(const SweepArgs& a) {
+  const fs::path dir = a.out;
+  const rc::Study study = rc::load_study(a.study);
+  if (a.emit_slurm) {
+    emit_slurm(study, a);
+    return;
+  }
+  if (a.collect) {
+    report(rc::collect_study(study, dir), dir, a.json);
+    return;
+  }
+  if (a.mpi) {
+    const nlohmann::json r =
+        rc::run_sweep_mpi(study, dir, a.retry_failed, rc::run_study_scene);
+    if (!r.contains("rank")) report(r, dir, a.json);  // rank 0 only
+    return;
+  }
+  rc::SweepOptions o;
+  o.jobs = a.jobs;
+  o.retry_failed = a.retry_failed;
+  o.run_case = rc::run_study_scene;
+  if (!a.shard.empty()) o.shard = rc::parse_shard(a.shard);
+  report(rc::run_sweep(study, dir, o), dir, a.json);
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "a parameter study: every case of a study file into DIR/runs/<hash>/, "
+      "resumable; DIR/study.csv and a study report");
+  sweep->add_option("study", a->study, "study file (TOML)")->required();
+  add_out_option(sweep, &a->out)->required();
+  sweep->add_option("--jobs", a->jobs,
+                    "worker processes (default: the number of cores)");
+  sweep->add_flag("--retry-failed", a->retry_failed,
+                  "run the failed cases again (finished ones are kept)");
+  CLI::Option* shard = sweep->add_option(
+      "--shard", a->shard, "only shard i of n (i/n, 0 <= i < n); no collect");
+  CLI::Option* collect = sweep->add_flag(
+      "--collect", a->collect,
+      "assemble study.csv and the report from the finished runs, run nothing");
+  CLI::Option* slurm = sweep->add_flag(
+      "--emit-slurm", a->emit_slurm,
+      "write DIR/sweep.sbatch, a Slurm job array over the study's shards");
+  CLI::Option* mpi = sweep->add_flag(
+      "--mpi", a->mpi,
+      "under mpirun: rank 0 hands out the runs, the other ranks run them");
+  shard->excludes(collect)->excludes(slurm)->excludes(mpi);
+  collect->excludes(slurm)->excludes(mpi);
+  slurm->excludes(mpi);
+  add_json_flag(sweep, &a->json);
+  return {sweep, [a] { return fs::path(a->out); }, [a] { run_sweep(*a); }};
+}
+
+}  // namespace rampart::cli
