@@ -84,6 +84,112 @@ std::vector<std::size_t> case_indices(
   return all;
 }
 
+// What collect_study reads from the study folder: each case's state and,
+// for a finished run, its summary's scalar fields by dotted name.
+struct CollectedRuns {
+  std::vector<RunState> states;
+  std::vector<std::map<std::string, std::string>> rows;
+  std::set<std::string> names, timing_names;  // every field seen, by kind
+  std::size_t done = 0, failed = 0, missing = 0;
+};
+
+CollectedRuns read_runs(const Study& study, const fs::path& out) {
+  const std::string prefix =
+      fs::absolute(out).lexically_normal().string() + "/";
+  CollectedRuns runs;
+  for (const StudyCase& c : study.cases) {
+    const RunState s = run_state(out, c);
+    runs.states.push_back(s);
+    std::map<std::string, std::string> f;
+    if (s == RunState::kDone) {
+      const json summary = *read_json_file(run_dir(out, c) / "summary.json");
+      flatten(summary, "", prefix, &f);
+    }
+    for (const auto& [k, v] : f)
+      (is_timing(k) ? runs.timing_names : runs.names).insert(k);
+    runs.rows.push_back(std::move(f));
+    runs.done += s == RunState::kDone;
+    runs.failed += s == RunState::kFailed;
+    runs.missing += s == RunState::kMissing;
+  }
+  return runs;
+}
+
+// DIR/study.csv and DIR/timings.csv, one row per case in expansion order.
+void write_study_tables(const Study& study, const CollectedRuns& runs,
+                        const fs::path& out) {
+  std::vector<std::string> header = {"hash"};
+  for (const StudyAxis& a : study.axes) header.push_back(a.key);
+  for (const char* h : {"status", "exit_code", "error"}) header.push_back(h);
+  for (const std::string& n : runs.names) header.push_back(n);
+  std::string csv = csv_line(header);
+  std::vector<std::string> th = {"hash", "status", "run_seconds"};
+  for (const std::string& n : runs.timing_names) th.push_back(n);
+  std::string timings = csv_line(th);
+  auto field = [&](std::size_t k, const std::string& n) {
+    const auto it = runs.rows[k].find(n);
+    return it == runs.rows[k].end() ? std::string() : it->second;
+  };
+  for (std::size_t k = 0; k < study.cases.size(); ++k) {
+    const StudyCase& c = study.cases[k];
+    const RunState state = runs.states[k];
+    const auto record = read_json_file(run_dir(out, c) / "run.json");
+    std::vector<std::string> cells = {c.hash};
+    for (const std::string& v : c.values) cells.push_back(v);
+    cells.push_back(state_name(state));
+    const bool recorded = state != RunState::kMissing && record;
+    cells.push_back(recorded ? std::to_string(record->value("exit_code", 0))
+                             : "");
+    cells.push_back(state == RunState::kFailed ? record->value("message", "")
+                                               : "");
+    for (const std::string& n : runs.names) cells.push_back(field(k, n));
+    csv += csv_line(cells);
+    std::vector<std::string> tc = {c.hash, state_name(state),
+                                   recorded && record->contains("seconds")
+                                       ? format_number((*record)["seconds"])
+                                       : ""};
+    for (const std::string& n : runs.timing_names) tc.push_back(field(k, n));
+    timings += csv_line(tc);
+  }
+  write_file_atomic(out / "study.csv", csv);
+  write_file_atomic(out / "timings.csv", timings);
+}
+
+// A biaxial study's fits (run_biaxial_study, DIR/biaxial/) over its
+// finished runs, recorded in *summary; returns their report figures.
+std::vector<NamedPlot> fit_biaxial_runs(const Study& study,
+                                        const CollectedRuns& runs,
+                                        const fs::path& out, json* summary) {
+  // A small-strain run without a positive G0 (a sample that gave way
+  // within the first 0.002 %) has no stiffness to fit: left out, named.
+  std::vector<fs::path> done;
+  json excluded = json::array();
+  for (std::size_t k = 0; k < study.cases.size(); ++k) {
+    if (runs.states[k] != RunState::kDone) continue;
+    const auto& row = runs.rows[k];
+    const auto g0 = row.find("G0");
+    const auto protocol = row.find("protocol");
+    if (protocol != row.end() && protocol->second == "small-strain" &&
+        g0 != row.end() && !(std::strtod(g0->second.c_str(), nullptr) > 0)) {
+      excluded.push_back({{"hash", study.cases[k].hash},
+                          {"reason", "G0 = " + g0->second + " <= 0"}});
+      continue;
+    }
+    done.push_back(run_dir(out, study.cases[k]));
+  }
+  (*summary)["biaxial_excluded"] = excluded;
+  std::vector<NamedPlot> plots;
+  try {
+    const json b = run_biaxial_study(done, out / "biaxial");
+    (*summary)["biaxial_study"] = "biaxial/summary.json";
+    if (const auto fits = read_json_file(out / "biaxial" / "fits.json"))
+      plots = small_strain_fit_plots(study, runs.rows, (*fits)["all"]);
+  } catch (const std::exception& e) {
+    (*summary)["biaxial_study_error"] = e.what();
+  }
+  return plots;
+}
+
 }  // namespace
 
 fs::path run_dir(const fs::path& out, const StudyCase& c) {
@@ -226,107 +332,25 @@ json run_sweep(const Study& study, const fs::path& out,
 
 json collect_study(const Study& study, const fs::path& out) {
   prepare_output_dir(out);
-  const std::string prefix =
-      fs::absolute(out).lexically_normal().string() + "/";
-  std::vector<std::map<std::string, std::string>> rows;
-  std::vector<RunState> states;
-  std::set<std::string> names, timing_names;
-  for (const StudyCase& c : study.cases) {
-    const RunState s = run_state(out, c);
-    states.push_back(s);
-    std::map<std::string, std::string> f;
-    if (s == RunState::kDone) {
-      const json summary = *read_json_file(run_dir(out, c) / "summary.json");
-      flatten(summary, "", prefix, &f);
-    }
-    for (const auto& [k, v] : f)
-      (is_timing(k) ? timing_names : names).insert(k);
-    rows.push_back(std::move(f));
-  }
-  std::vector<std::string> header = {"hash"};
-  for (const StudyAxis& a : study.axes) header.push_back(a.key);
-  for (const char* h : {"status", "exit_code", "error"}) header.push_back(h);
-  for (const std::string& n : names) header.push_back(n);
-  std::string csv = csv_line(header);
-  std::vector<std::string> th = {"hash", "status", "run_seconds"};
-  for (const std::string& n : timing_names) th.push_back(n);
-  std::string timings = csv_line(th);
-  std::size_t n_done = 0, n_failed = 0, n_missing = 0;
-  for (std::size_t k = 0; k < study.cases.size(); ++k) {
-    const StudyCase& c = study.cases[k];
-    const auto record = read_json_file(run_dir(out, c) / "run.json");
-    std::vector<std::string> cells = {c.hash};
-    for (const std::string& v : c.values) cells.push_back(v);
-    cells.push_back(state_name(states[k]));
-    const bool recorded = states[k] != RunState::kMissing && record;
-    cells.push_back(recorded ? std::to_string(record->value("exit_code", 0))
-                             : "");
-    cells.push_back(
-        states[k] == RunState::kFailed ? record->value("message", "") : "");
-    for (const std::string& n : names) {
-      const auto it = rows[k].find(n);
-      cells.push_back(it == rows[k].end() ? "" : it->second);
-    }
-    csv += csv_line(cells);
-    std::vector<std::string> tc = {c.hash, state_name(states[k]),
-                                   recorded && record->contains("seconds")
-                                       ? format_number((*record)["seconds"])
-                                       : ""};
-    for (const std::string& n : timing_names) {
-      const auto it = rows[k].find(n);
-      tc.push_back(it == rows[k].end() ? "" : it->second);
-    }
-    timings += csv_line(tc);
-    n_done += states[k] == RunState::kDone;
-    n_failed += states[k] == RunState::kFailed;
-    n_missing += states[k] == RunState::kMissing;
-  }
-  write_file_atomic(out / "study.csv", csv);
-  write_file_atomic(out / "timings.csv", timings);
-
+  const CollectedRuns runs = read_runs(study, out);
+  write_study_tables(study, runs, out);
   json summary = {{"study", study.file.string()},
                   {"cases", study.cases.size()},
-                  {"done", n_done},
-                  {"failed", n_failed},
-                  {"missing", n_missing},
+                  {"done", runs.done},
+                  {"failed", runs.failed},
+                  {"missing", runs.missing},
                   {"rampart_version", kVersion}};
   std::vector<NamedPlot> extra;
   // A biaxial study: the small-strain fits over its finished runs.
   if (!study.cases.empty() &&
       study.cases[0].resolved.get_string("scene.kind") == "biaxial" &&
-      n_done > 0) {
-    // A small-strain run without a positive G0 (a sample that gave way
-    // within the first 0.002 %) has no stiffness to fit: left out, named.
-    std::vector<fs::path> done;
-    json excluded = json::array();
-    for (std::size_t k = 0; k < study.cases.size(); ++k) {
-      if (states[k] != RunState::kDone) continue;
-      const auto g0 = rows[k].find("G0");
-      const auto protocol = rows[k].find("protocol");
-      if (protocol != rows[k].end() && protocol->second == "small-strain" &&
-          g0 != rows[k].end() &&
-          !(std::strtod(g0->second.c_str(), nullptr) > 0)) {
-        excluded.push_back({{"hash", study.cases[k].hash},
-                            {"reason", "G0 = " + g0->second + " <= 0"}});
-        continue;
-      }
-      done.push_back(run_dir(out, study.cases[k]));
-    }
-    summary["biaxial_excluded"] = excluded;
-    try {
-      const json b = run_biaxial_study(done, out / "biaxial");
-      summary["biaxial_study"] = "biaxial/summary.json";
-      if (const auto fits = read_json_file(out / "biaxial" / "fits.json"))
-        extra = small_strain_fit_plots(study, rows, (*fits)["all"]);
-    } catch (const std::exception& e) {
-      summary["biaxial_study_error"] = e.what();
-    }
-  }
+      runs.done > 0)
+    extra = fit_biaxial_runs(study, runs, out, &summary);
   summary["figures"] = write_study_report(
-      study, rows,
-      std::to_string(study.cases.size()) + " cases: " + std::to_string(n_done) +
-          " done, " + std::to_string(n_failed) + " failed, " +
-          std::to_string(n_missing) + " not run.",
+      study, runs.rows,
+      std::to_string(study.cases.size()) + " cases: " +
+          std::to_string(runs.done) + " done, " + std::to_string(runs.failed) +
+          " failed, " + std::to_string(runs.missing) + " not run.",
       extra, out);
   write_json_atomic(out / "summary.json", summary);
   return summary;
