@@ -1,11 +1,6 @@
-<<<<<<< HEAD
-// The rampart command line (docs/user-guide.md): subcommands over the library
-// modules, exit codes 0 / 1 / 2 (invalid input) / 3 (failed solve).
-=======
-// The rampart command line: subcommands over the library modules (one
-// file each, commands.hpp), exit codes 0 / 1 / 2 (invalid input) / 3
-// (failed solve).
->>>>>>> cli
+// The rampart command line (docs/user-guide.md): subcommands over the
+// library modules (one file each, commands.hpp), exit codes 0 / 1 / 2
+// (invalid input) / 3 (failed solve).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <string>
