@@ -83,7 +83,12 @@ int main(int argc, char** argv) {
     const packing::Packing pk = in_situ(std::atoi(c.c_str()), chamfer);
     dlo::BlockWallOptions o;
     dlo::BlockWallGeometry g;
-    const dlo::BlockProblem p = dlo::block_wall_problem(pk, o, &g);
+    dlo::BlockProblem p;
+    Invalid why;
+    if (!dlo::block_wall_problem(pk, o, &p, &g, &why)) {
+      std::fprintf(stderr, "bench_blocks: %s\n", why.message().c_str());
+      return 2;
+    }
     for (const std::string& s : solvers) {
       dlo::BlockSolveOptions so;
       so.solver = s;

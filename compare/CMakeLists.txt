@@ -30,6 +30,7 @@ add_library(rampart_compare STATIC
   src/figures/particle_map.cpp
   src/figures/plot.cpp
   src/figures/report.cpp
+  src/jobs/case_keys.cpp
   src/jobs/dem_biaxial_job.cpp
   src/jobs/dem_wall_job.cpp
   src/jobs/dlo_blocks_job.cpp

@@ -25,6 +25,7 @@ target_include_directories(test_packing PRIVATE ${CMAKE_SOURCE_DIR}/packing/src)
 set(RAMPART_TEST_LIBS rampart_compare)
 rampart_test(test_compare compare
   compare/test_case_file.cpp
+  compare/test_schema_bounds.cpp
   compare/test_output.cpp
   compare/test_cli.cpp
   compare/test_shipped_cases.cpp

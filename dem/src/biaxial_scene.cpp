@@ -30,17 +30,6 @@ double mean_diameter(const packing::ParticleList& list) {
   return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
 }
 
-template <typename T>
-bool field_error(std::string* why, const char* name, T value,
-                 const char* rule) {
-  if (why) {
-    std::ostringstream out;
-    out << name << " = " << value << ": " << rule;
-    *why = out.str();
-  }
-  return false;
-}
-
 bool in(double v, double lo, double hi) {
   return std::isfinite(v) && v >= lo && v <= hi;
 }
@@ -72,59 +61,58 @@ double BiaxialSceneOptions::shear_velocity() const {
                                                         : kSmallStrainVelocity;
 }
 
-bool BiaxialSceneOptions::validate(std::string* why) const {
+bool BiaxialSceneOptions::validate(Invalid* why) const {
   const Biaxial& b = biaxial;
   if (!in(b.width_particles, 4.0, 1000.0))
-    return field_error(why, "biaxial.width_particles", b.width_particles,
-                       "must be in [4, 1000]");
+    return refuse(why, "biaxial.width_particles", b.width_particles,
+                  "must be in [4, 1000]");
   if (!in(b.confining_pressure, 0.0, 1e9) || b.confining_pressure == 0.0)
-    return field_error(why, "biaxial.confining_pressure", b.confining_pressure,
-                       "must be in (0, 1e9] Pa");
+    return refuse(why, "biaxial.confining_pressure", b.confining_pressure,
+                  "must be in (0, 1e9] Pa");
   if (!in(b.platen_velocity, 0.0, 0.1))
-    return field_error(why, "biaxial.platen_velocity", b.platen_velocity,
-                       "must be in [0, 0.1] m/s (0: the protocol's)");
+    return refuse(why, "biaxial.platen_velocity", b.platen_velocity,
+                  "must be in [0, 0.1] m/s (0: the protocol's)");
   if (!in(b.axial_strain_limit, 0.0, 0.5) || b.axial_strain_limit == 0.0)
-    return field_error(why, "biaxial.axial_strain_limit", b.axial_strain_limit,
-                       "must be in (0, 0.5]");
+    return refuse(why, "biaxial.axial_strain_limit", b.axial_strain_limit,
+                  "must be in (0, 0.5]");
   if (!in(b.deviatoric_strain_limit, 0.0, 0.1) ||
       b.deviatoric_strain_limit == 0.0)
-    return field_error(why, "biaxial.deviatoric_strain_limit",
-                       b.deviatoric_strain_limit, "must be in (0, 0.1]");
+    return refuse(why, "biaxial.deviatoric_strain_limit",
+                  b.deviatoric_strain_limit, "must be in (0, 0.1]");
   if (!in(b.platen_friction, 0.0, 2.0))
-    return field_error(why, "biaxial.platen_friction", b.platen_friction,
-                       "must be in [0, 2]");
+    return refuse(why, "biaxial.platen_friction", b.platen_friction,
+                  "must be in [0, 2]");
   if (!in(b.rays_per_particle, 0.5, 20.0))
-    return field_error(why, "biaxial.rays_per_particle", b.rays_per_particle,
-                       "must be in [0.5, 20]");
+    return refuse(why, "biaxial.rays_per_particle", b.rays_per_particle,
+                  "must be in [0.5, 20]");
   if (!in(b.servo_velocity, 0.0, 0.1) || b.servo_velocity == 0.0)
-    return field_error(why, "biaxial.servo_velocity", b.servo_velocity,
-                       "must be in (0, 0.1] m/s");
+    return refuse(why, "biaxial.servo_velocity", b.servo_velocity,
+                  "must be in (0, 0.1] m/s");
   if (!in(b.servo_gain, 0.0, 100.0) || b.servo_gain == 0.0)
-    return field_error(why, "biaxial.servo_gain", b.servo_gain,
-                       "must be in (0, 100]");
+    return refuse(why, "biaxial.servo_gain", b.servo_gain,
+                  "must be in (0, 100]");
   if (!in(b.confinement_tolerance, 0.0, 0.5) || b.confinement_tolerance == 0.0)
-    return field_error(why, "biaxial.confinement_tolerance",
-                       b.confinement_tolerance, "must be in (0, 0.5]");
+    return refuse(why, "biaxial.confinement_tolerance", b.confinement_tolerance,
+                  "must be in (0, 0.5]");
   if (b.servo_window < 1 || b.servo_window > 100000)
-    return field_error(why, "biaxial.servo_window", b.servo_window,
-                       "must be in [1, 100000] steps");
+    return refuse(why, "biaxial.servo_window", b.servo_window,
+                  "must be in [1, 100000] steps");
   if (b.confinement_hold < 1)
-    return field_error(why, "biaxial.confinement_hold", b.confinement_hold,
-                       "must be >= 1");
+    return refuse(why, "biaxial.confinement_hold", b.confinement_hold,
+                  "must be >= 1");
   if (b.confinement_max_steps < 1)
-    return field_error(why, "biaxial.confinement_max_steps",
-                       b.confinement_max_steps, "must be >= 1");
+    return refuse(why, "biaxial.confinement_max_steps", b.confinement_max_steps,
+                  "must be >= 1");
   if (!validate_scene_groups(particles, packing, dem, ramp, seed, why))
     return false;
   if (!in(output.interval, 0.0, 1.0))
-    return field_error(why, "output.interval", output.interval,
-                       "must be in [0, 1] (0: automatic)");
+    return refuse(why, "output.interval", output.interval,
+                  "must be in [0, 1] (0: automatic)");
   if (limits.max_steps < 1)
-    return field_error(why, "limits.max_steps", limits.max_steps,
-                       "must be >= 1");
+    return refuse(why, "limits.max_steps", limits.max_steps, "must be >= 1");
   if (!in(limits.max_seconds, 0.0, 1e9))
-    return field_error(why, "limits.max_seconds", limits.max_seconds,
-                       "must be >= 0 (0 = no limit)");
+    return refuse(why, "limits.max_seconds", limits.max_seconds,
+                  "must be >= 0 (0 = no limit)");
   return true;
 }
 
@@ -177,15 +165,17 @@ BiaxialResult BiaxialScene::run() {
 
 // --- build ----------------------------------------------------------------
 RunStatus BiaxialScene::build() {
-  std::string why;
-  if (!options_.validate(&why)) return fail(Termination::kInvalidInput, why);
+  Invalid why;
+  if (!options_.validate(&why))
+    return fail(Termination::kInvalidInput, why.message());
   WorldOptions wo;
   wo.dt = options_.dem.dt;
   wo.velocity_iterations = options_.dem.velocity_iterations;
   wo.position_iterations = options_.dem.position_iterations;
   wo.gravity = options_.dem.gravity;
   wo.skin = options_.packing.skin;
-  if (!wo.validate(&why)) return fail(Termination::kInvalidInput, why);
+  if (!wo.validate(&why))
+    return fail(Termination::kInvalidInput, why.message());
   world_ = std::make_unique<World>(wo);
   if (backfill_) {
     particles_ = backfill_->particles;

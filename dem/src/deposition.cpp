@@ -100,8 +100,9 @@ DepositionSummary deposit(const packing::ParticleList& particles,
     s.status = {Termination::kInvalidInput, std::move(message), 0};
     return s;
   };
+  Invalid invalid_options;
+  if (!o.validate(&invalid_options)) return invalid(invalid_options.message());
   std::string why;
-  if (!o.validate(&why)) return invalid(why);
   if (particles.empty()) return invalid("particles: none to deposit");
   if (!(world->gravity() > 0.0))
     return invalid("gravity = 0: deposition needs gravity > 0");

@@ -1,21 +1,9 @@
 #include "rampart/dem/scene_options.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace rampart::dem {
 namespace {
-
-template <typename T>
-bool field_error(std::string* why, const char* name, T value,
-                 const char* rule) {
-  if (why) {
-    std::ostringstream out;
-    out << name << " = " << value << ": " << rule;
-    *why = out.str();
-  }
-  return false;
-}
 
 bool in(double v, double lo, double hi) {
   return std::isfinite(v) && v >= lo && v <= hi;
@@ -38,54 +26,49 @@ packing::ShapeOptions scene_shape_options(const SceneParticles& particles,
 bool validate_scene_groups(const SceneParticles& particles,
                            const ScenePacking& packing, const SceneDem& dem,
                            const RampOptions& ramp, std::uint64_t seed,
-                           std::string* why) {
+                           Invalid* why) {
   const SceneParticles& p = particles;
   if (!in(p.size, 0.01, 100.0))
-    return field_error(why, "particles.size", p.size,
-                       "must be in [0.01, 100] m");
+    return refuse(why, "particles.size", p.size, "must be in [0.01, 100] m");
   if (!in(p.size_max, p.size, 100.0))
-    return field_error(why, "particles.size_max", p.size_max,
-                       "must be in [particles.size, 100] m");
+    return refuse(why, "particles.size_max", p.size_max,
+                  "must be in [particles.size, 100] m");
   if (!in(p.aspect_ratio, 1.0, 10.0))
-    return field_error(why, "particles.aspect_ratio", p.aspect_ratio,
-                       "must be in [1, 10]");
+    return refuse(why, "particles.aspect_ratio", p.aspect_ratio,
+                  "must be in [1, 10]");
   if (p.vertices < 3 || p.vertices > 64)
-    return field_error(why, "particles.vertices", p.vertices,
-                       "must be in [3, 64]");
+    return refuse(why, "particles.vertices", p.vertices, "must be in [3, 64]");
   if (!in(p.density, 0.0, 1e6) || p.density == 0.0)
-    return field_error(why, "particles.density", p.density,
-                       "must be in (0, 1e6] kg/m3");
+    return refuse(why, "particles.density", p.density,
+                  "must be in (0, 1e6] kg/m3");
   if (!in(p.friction, 0.0, 2.0))
-    return field_error(why, "particles.friction", p.friction,
-                       "must be in [0, 2]");
+    return refuse(why, "particles.friction", p.friction, "must be in [0, 2]");
   if (!in(packing.skin, 0.0, 0.05))
-    return field_error(why, "packing.skin", packing.skin,
-                       "must be in [0, 0.05] m");
+    return refuse(why, "packing.skin", packing.skin, "must be in [0, 0.05] m");
   if (!in(dem.dt, 0.0, 0.1) || dem.dt == 0.0)
-    return field_error(why, "dem.dt", dem.dt, "must be in (0, 0.1] s");
+    return refuse(why, "dem.dt", dem.dt, "must be in (0, 0.1] s");
   if (dem.velocity_iterations < 1 || dem.velocity_iterations > 1000)
-    return field_error(why, "dem.velocity_iterations", dem.velocity_iterations,
-                       "must be in [1, 1000]");
+    return refuse(why, "dem.velocity_iterations", dem.velocity_iterations,
+                  "must be in [1, 1000]");
   if (dem.position_iterations < 1 || dem.position_iterations > 1000)
-    return field_error(why, "dem.position_iterations", dem.position_iterations,
-                       "must be in [1, 1000]");
+    return refuse(why, "dem.position_iterations", dem.position_iterations,
+                  "must be in [1, 1000]");
   if (!in(dem.gravity, 0.0, 100.0) || dem.gravity == 0.0)
-    return field_error(why, "dem.gravity", dem.gravity,
-                       "must be in (0, 100] m/s2");
+    return refuse(why, "dem.gravity", dem.gravity, "must be in (0, 100] m/s2");
   if (!in(dem.deposition_friction, 0.0, 2.0))
-    return field_error(why, "dem.deposition_friction", dem.deposition_friction,
-                       "must be in [0, 2]");
+    return refuse(why, "dem.deposition_friction", dem.deposition_friction,
+                  "must be in [0, 2]");
   if (dem.deposition_max_steps < 1)
-    return field_error(why, "dem.deposition_max_steps",
-                       dem.deposition_max_steps, "must be >= 1");
+    return refuse(why, "dem.deposition_max_steps", dem.deposition_max_steps,
+                  "must be >= 1");
   if (ramp.changes < 1)
-    return field_error(why, "ramp.changes", ramp.changes, "must be >= 1");
+    return refuse(why, "ramp.changes", ramp.changes, "must be >= 1");
   if (ramp.steps_between < 0)
-    return field_error(why, "ramp.steps_between", ramp.steps_between,
-                       "must be >= 0");
-  std::string shape_why;
+    return refuse(why, "ramp.steps_between", ramp.steps_between,
+                  "must be >= 0");
+  Invalid shape_why;
   if (!scene_shape_options(particles, seed).validate(&shape_why)) {
-    if (why) *why = "particles: " + shape_why;
+    if (why) *why = renamed(shape_why, "particles." + shape_why.field);
     return false;
   }
   return true;

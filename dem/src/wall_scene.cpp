@@ -20,17 +20,6 @@ double mean_diameter(const packing::ParticleList& list) {
   return list.empty() ? 0.0 : sum / static_cast<double>(list.size());
 }
 
-template <typename T>
-bool field_error(std::string* why, const char* name, T value,
-                 const char* rule) {
-  if (why) {
-    std::ostringstream out;
-    out << name << " = " << value << ": " << rule;
-    *why = out.str();
-  }
-  return false;
-}
-
 }  // namespace
 
 const char* wall_mode_name(WallMode mode) {
@@ -64,48 +53,46 @@ packing::ShapeOptions WallSceneOptions::shape_options() const {
   return scene_shape_options(particles, seed);
 }
 
-bool WallSceneOptions::validate(std::string* why) const {
+bool WallSceneOptions::validate(Invalid* why) const {
   auto in = [](double v, double lo, double hi) {
     return std::isfinite(v) && v >= lo && v <= hi;
   };
   const Wall& w = wall;
   if (!in(w.height_particles, 2.0, 1000.0))
-    return field_error(why, "wall.height_particles", w.height_particles,
-                       "must be in [2, 1000]");
+    return refuse(why, "wall.height_particles", w.height_particles,
+                  "must be in [2, 1000]");
   if (!in(w.width_ratio, 0.5, 100.0))
-    return field_error(why, "wall.width_ratio", w.width_ratio,
-                       "must be in [0.5, 100]");
+    return refuse(why, "wall.width_ratio", w.width_ratio,
+                  "must be in [0.5, 100]");
   if (!in(w.friction, 0.0, 1.0))
-    return field_error(why, "wall.friction", w.friction, "must be in [0, 1]");
+    return refuse(why, "wall.friction", w.friction, "must be in [0, 1]");
   if (!in(w.velocity, 0.0, 0.1) || w.velocity == 0.0)
-    return field_error(why, "wall.velocity", w.velocity,
-                       "must be in (0, 0.1] m/s");
+    return refuse(why, "wall.velocity", w.velocity, "must be in (0, 0.1] m/s");
   if (!in(w.travel, 0.0, 1.0) || w.travel == 0.0)
-    return field_error(why, "wall.travel", w.travel, "must be in (0, 1]");
+    return refuse(why, "wall.travel", w.travel, "must be in (0, 1]");
   if (!in(stop.window, 0.0, 1.0) || stop.window == 0.0)
-    return field_error(why, "wall.settle_window", stop.window,
-                       "must be in (0, 1] (d/H)");
+    return refuse(why, "wall.settle_window", stop.window,
+                  "must be in (0, 1] (d/H)");
   if (!in(stop.tolerance, 0.0, 1.0) || stop.tolerance == 0.0)
-    return field_error(why, "wall.settle_tolerance", stop.tolerance,
-                       "must be in (0, 1]");
+    return refuse(why, "wall.settle_tolerance", stop.tolerance,
+                  "must be in (0, 1]");
   if (!validate_scene_groups(particles, packing, dem, ramp, seed, why))
     return false;
   if (!in(output.interval, 0.0, 1.0) || output.interval == 0.0)
-    return field_error(why, "output.interval", output.interval,
-                       "must be in (0, 1]");
+    return refuse(why, "output.interval", output.interval, "must be in (0, 1]");
+  // A snapshot past the run's reach (travel x width / H) is never taken, so
+  // only the sign and finiteness bound it.
   for (double s : output.snapshots)
-    if (!in(s, 0.0, 10.0))
-      return field_error(why, "output.snapshots", s,
-                         "every entry must be in [0, 10]");
+    if (!(std::isfinite(s) && s >= 0.0))
+      return refuse(why, "output.snapshots", s, "every entry must be >= 0");
   if (!in(output.void_ratio_cell, 0.25, 100.0))
-    return field_error(why, "output.void_ratio_cell", output.void_ratio_cell,
-                       "must be in [0.25, 100] particle sizes");
+    return refuse(why, "output.void_ratio_cell", output.void_ratio_cell,
+                  "must be in [0.25, 100] particle sizes");
   if (limits.max_steps < 1)
-    return field_error(why, "limits.max_steps", limits.max_steps,
-                       "must be >= 1");
+    return refuse(why, "limits.max_steps", limits.max_steps, "must be >= 1");
   if (!in(limits.max_seconds, 0.0, 1e9))
-    return field_error(why, "limits.max_seconds", limits.max_seconds,
-                       "must be >= 0 (0 = no limit)");
+    return refuse(why, "limits.max_seconds", limits.max_seconds,
+                  "must be >= 0 (0 = no limit)");
   return true;
 }
 
@@ -180,15 +167,17 @@ WallResult WallScene::run() {
 
 // --- build --------------------------------------------------------------
 RunStatus WallScene::build() {
-  std::string why;
-  if (!options_.validate(&why)) return fail(Termination::kInvalidInput, why);
+  Invalid why;
+  if (!options_.validate(&why))
+    return fail(Termination::kInvalidInput, why.message());
   WorldOptions wo;
   wo.dt = options_.dem.dt;
   wo.velocity_iterations = options_.dem.velocity_iterations;
   wo.position_iterations = options_.dem.position_iterations;
   wo.gravity = options_.dem.gravity;
   wo.skin = options_.packing.skin;
-  if (!wo.validate(&why)) return fail(Termination::kInvalidInput, why);
+  if (!wo.validate(&why))
+    return fail(Termination::kInvalidInput, why.message());
   world_ = std::make_unique<World>(wo);
 
   const bool condition_b = options_.wall.condition == WallCondition::kB;

@@ -29,8 +29,8 @@ const char* body_kind_name(BodyKind kind) {
 namespace {
 
 WorldOptions checked(const WorldOptions& o) {
-  std::string why;
-  if (!o.validate(&why)) throw std::invalid_argument(why);
+  Invalid why;
+  if (!o.validate(&why)) throw std::invalid_argument(why.message());
   return o;
 }
 
@@ -132,8 +132,8 @@ BodyResult World::add_particle(const packing::Particle& particle,
 }
 
 BodyResult World::add_box(const BoxDef& box) {
-  std::string why;
-  if (!box.validate(&why)) return error(why);
+  Invalid why;
+  if (!box.validate(&why)) return error(why.message());
   const BodyId id = static_cast<BodyId>(impl_->bodies.size());
   b2BodyDef def;
   def.type = box.kind == BodyKind::kStatic      ? b2_staticBody

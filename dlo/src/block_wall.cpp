@@ -3,54 +3,47 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace rampart::dlo {
 namespace {
-
-bool fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
-}
 
 bool is_coefficient(double v) { return std::isfinite(v) && v >= 0; }
 
 }  // namespace
 
-bool BlockWallOptions::validate(std::string* why) const {
+bool BlockWallOptions::validate(Invalid* why) const {
   if (condition != 'A' && condition != 'B')
-    return fail(why,
-                std::string("condition = ") + condition + ": must be A or B");
+    return refuse(why, "condition", condition, "must be A or B");
   if (!is_coefficient(friction))
-    return fail(why, "friction = " + std::to_string(friction) +
-                         ": must be finite and >= 0");
+    return refuse(why, "friction", friction, "must be finite and >= 0");
   if (!is_coefficient(cohesion))
-    return fail(why, "cohesion = " + std::to_string(cohesion) +
-                         ": must be finite and >= 0");
+    return refuse(why, "cohesion", cohesion, "must be finite and >= 0");
   if (!is_coefficient(wall_friction))
-    return fail(why, "wall_friction = " + std::to_string(wall_friction) +
-                         ": must be finite and >= 0");
-  if (!std::isfinite(base_friction) || !std::isfinite(right_friction))
-    return fail(why, "base_friction and right_friction must be finite");
+    return refuse(why, "wall_friction", wall_friction,
+                  "must be finite and >= 0");
+  if (!std::isfinite(base_friction))
+    return refuse(why, "base_friction", base_friction, "must be finite");
+  if (!std::isfinite(right_friction))
+    return refuse(why, "right_friction", right_friction, "must be finite");
   if (!(unit_weight > 0) || !std::isfinite(unit_weight))
-    return fail(why, "unit_weight = " + std::to_string(unit_weight) +
-                         ": must be finite and > 0");
-  if (!std::isfinite(raise)) return fail(why, "raise must be finite");
+    return refuse(why, "unit_weight", unit_weight, "must be finite and > 0");
+  if (!std::isfinite(raise))
+    return refuse(why, "raise", raise, "must be finite");
   if (!is_coefficient(surcharge))
-    return fail(why, "surcharge = " + std::to_string(surcharge) +
-                         ": must be finite and >= 0");
+    return refuse(why, "surcharge", surcharge, "must be finite and >= 0");
   return true;
 }
 
-BlockProblem block_wall_problem(const packing::Packing& pk,
-                                const BlockWallOptions& o,
-                                BlockWallGeometry* geometry) {
-  std::string why;
-  if (!o.validate(&why)) throw std::invalid_argument(why);
+bool block_wall_problem(const packing::Packing& pk, const BlockWallOptions& o,
+                        BlockProblem* problem, BlockWallGeometry* geometry,
+                        Invalid* why) {
+  if (!o.validate(why)) return false;
   if (pk.cells.empty())
-    throw std::invalid_argument(
-        "the packing has no cells (give an in-situ "
-        "packing, not a particle list)");
+    return refuse(why, "packing",
+                  "has no cells (give an in-situ packing, not a particle "
+                  "list)");
   const packing::Rect& dom = pk.domain;
   BlockWallGeometry g;
   double solid = 0.0;
@@ -67,9 +60,9 @@ BlockProblem block_wall_problem(const packing::Packing& pk,
                 : 0.0;
   g.retained_height = dom.height() - g.raise;
   if (!(g.retained_height > 0))
-    throw std::invalid_argument("raise = " + std::to_string(g.raise) +
-                                " m leaves no retained height in a packing " +
-                                std::to_string(dom.height()) + " m high");
+    return refuse(why, "raise", g.raise,
+                  "leaves no retained height in a packing " +
+                      invalid_value_text(dom.height()) + " m high");
   g.bulk_unit_weight = o.unit_weight * solid / dom.area();
   const double mu_base = o.base_friction >= 0 ? o.base_friction : o.friction;
   const double mu_right = o.right_friction >= 0 ? o.right_friction : o.friction;
@@ -166,11 +159,12 @@ BlockProblem block_wall_problem(const packing::Packing& pk,
     }
   }
   if (g.wall_contacts == 0)
-    throw std::invalid_argument(
-        "no cell touches the wall (the packing's left side above the wall "
-        "base): check the packing's domain");
+    return refuse(why, "packing",
+                  "no cell touches the wall (the packing's left side above "
+                  "the wall base): check the packing's domain");
   if (geometry) *geometry = g;
-  return p;
+  *problem = std::move(p);
+  return true;
 }
 
 double block_wall_K(double lambda, const BlockWallGeometry& g) {

@@ -18,11 +18,6 @@ Vec2 tangent_of(Vec2 n) { return {-n.y, n.x}; }
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
-bool fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
-}
-
 struct Scales {
   double weight = 1.0;  // N/m
   double length = 1.0;  // m
@@ -77,17 +72,17 @@ void add_force_entries(const BlockProblem& p, const Layout& l, const Scales& s,
 
 }  // namespace
 
-bool BlockProblem::validate(std::string* why) const {
-  if (blocks.empty()) return fail(why, "the problem has no blocks");
+bool BlockProblem::validate(Invalid* why) const {
+  if (blocks.empty()) return refuse(why, "blocks", "the problem has none");
   if (!(unit_weight > 0) || !std::isfinite(unit_weight))
-    return fail(why, "unit_weight = " + std::to_string(unit_weight) +
-                         "; must be a finite number > 0");
+    return refuse(why, "unit_weight", unit_weight,
+                  "must be a finite number > 0");
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     const ConvexPolygon& b = blocks[k];
     if (b.size() < 3 || !(b.signed_area() > 0) || !b.is_convex_ccw(1e-9))
-      return fail(why, "block " + std::to_string(k) +
-                           " is not a convex counter-clockwise polygon with "
-                           "positive area");
+      return refuse(why, "block " + std::to_string(k),
+                    "is not a convex counter-clockwise polygon with "
+                    "positive area");
   }
   const int n = static_cast<int>(blocks.size());
   std::vector<char> touched(blocks.size(), 0);
@@ -95,39 +90,37 @@ bool BlockProblem::validate(std::string* why) const {
     const BlockInterface& f = interfaces[i];
     const std::string where = "interface " + std::to_string(i);
     if (f.a < 0 || f.a >= n)
-      return fail(why, where + ": block a = " + std::to_string(f.a) +
-                           " is not a block index");
+      return refuse(why, where + " block a", f.a, "is not a block index");
     if (f.b >= n || (f.b < 0 && f.b != kGroundBody && f.b != kDrivenBody) ||
         f.b == f.a)
-      return fail(why, where + ": body b = " + std::to_string(f.b) +
-                           " must be another block, ground (-1) or the "
-                           "driven body (-2)");
+      return refuse(why, where + " body b", f.b,
+                    "must be another block, ground (-1) or the driven body "
+                    "(-2)");
     if (!finite(f.p) || !finite(f.q) || !finite(f.normal) ||
         std::abs(std::hypot(f.normal.x, f.normal.y) - 1.0) > 1e-9)
-      return fail(why, where +
-                           ": end points must be finite and the normal "
-                           "a unit vector");
+      return refuse(why, where,
+                    "end points must be finite and the normal a unit vector");
     if (!(f.friction >= 0) || !std::isfinite(f.friction))
-      return fail(why, where + ": friction = " + std::to_string(f.friction) +
-                           "; must be finite and >= 0");
+      return refuse(why, where + " friction", f.friction,
+                    "must be finite and >= 0");
     if (!(f.cohesion >= 0) || !std::isfinite(f.cohesion))
-      return fail(why, where + ": cohesion = " + std::to_string(f.cohesion) +
-                           "; must be finite and >= 0");
+      return refuse(why, where + " cohesion", f.cohesion,
+                    "must be finite and >= 0");
     touched[f.a] = 1;
     if (f.b >= 0) touched[f.b] = 1;
   }
   for (std::size_t k = 0; k < blocks.size(); ++k)
     if (!touched[k])
-      return fail(why, "block " + std::to_string(k) +
-                           " touches nothing: it cannot be in equilibrium");
+      return refuse(why, "block " + std::to_string(k) + " touches nothing",
+                    "it cannot be in equilibrium");
   for (const auto* list : {&dead_loads, &live_loads})
     for (const BlockLoad& l : *list)
       if (l.block < 0 || l.block >= n || !finite(l.force) || !finite(l.point))
-        return fail(why, "a load names block " + std::to_string(l.block) +
-                             " or has a non-finite force or point");
+        return refuse(why, "load on block " + std::to_string(l.block),
+                      "must name a block and have a finite force and point");
   if (!finite(driven_direction) ||
       std::abs(std::hypot(driven_direction.x, driven_direction.y) - 1.0) > 1e-9)
-    return fail(why, "driven_direction must be a unit vector");
+    return refuse(why, "driven_direction", "must be a unit vector");
   return true;
 }
 
@@ -208,14 +201,17 @@ BlockResult solve_blocks(const BlockProblem& p,
                          const BlockSolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   BlockResult r;
-  std::string why;
+  Invalid why;
   if (!p.validate(&why)) {
-    r.termination = LpTermination::kInfeasible;
-    r.message = "invalid block problem: " + why;
+    r.call = LpCall::kInvalidProblem;
+    r.invalid = why;
+    r.message = "invalid block problem: " + why.message();
     return r;
   }
   auto solver = make_lp_solver(options.solver);
   if (!solver) {
+    r.call = LpCall::kInvalidOptions;
+    r.invalid = {"solver", options.solver, "must be ipm, glpk or ipopt"};
     r.message = "unknown LP solver \"" + options.solver + "\"";
     return r;
   }
@@ -228,6 +224,8 @@ BlockResult solve_blocks(const BlockProblem& p,
   lo.max_iterations = options.max_iterations;
   lo.verbose = options.verbose;
   const LpSolution sol = solver->solve(m, lo);
+  r.call = sol.call;
+  r.invalid = sol.invalid;
   r.termination = sol.termination;
   r.lp_iterations = sol.iterations;
   const Scales s = scales_of(p);

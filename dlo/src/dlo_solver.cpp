@@ -7,21 +7,23 @@
 
 namespace rampart::dlo {
 
-bool DloOptions::validate(std::string* why) const {
-  if (nodes < 4) {
-    *why = "nodes = " + std::to_string(nodes) + ": must be at least 4";
-    return false;
-  }
-  if (!make_lp_solver(solver)) {
-    *why = "solver = \"" + solver + "\": must be ipm, glpk or ipopt";
-    return false;
-  }
-  if (initial_reach < 1 || max_rounds < 1 ||
-      !(tolerance > 0.0 && tolerance < 1e-3)) {
-    *why =
-        "initial_reach and max_rounds must be >= 1 and tolerance in (0, 1e-3)";
-    return false;
-  }
+bool DloOptions::validate(Invalid* why) const {
+  if (nodes < 4) return refuse(why, "nodes", nodes, "must be at least 4");
+  if (!(spacing >= 0.0) || !std::isfinite(spacing))
+    return refuse(why, "spacing", spacing, "must be >= 0 (0: from nodes)");
+  if (!(grading >= 1.0 && grading <= 4.0))
+    return refuse(why, "grading", grading, "must be in [1, 4]");
+  if (!make_lp_solver(solver))
+    return refuse(why, "solver", "\"" + solver + "\"",
+                  "must be ipm, glpk or ipopt");
+  if (initial_reach < 1)
+    return refuse(why, "initial_reach", initial_reach, "must be >= 1");
+  if (max_rounds < 1)
+    return refuse(why, "max_rounds", max_rounds, "must be >= 1");
+  if (!(tolerance > 0.0 && tolerance < 1e-3))
+    return refuse(why, "tolerance", tolerance, "must be in (0, 1e-3)");
+  if (!(time_limit >= 0.0))
+    return refuse(why, "time_limit", time_limit, "must be >= 0 (0: none)");
   return true;
 }
 
@@ -108,15 +110,18 @@ double reduced_cost(const Discontinuity& d, const NodeLayout& L,
 DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   DloResult r;
-  std::string why;
-  NodeLayout L;
-  if (!options.validate(&why) ||
-      !make_node_layout(problem, options.nodes, &L, &why, options.spacing,
-                        options.grading)) {
-    r.termination = LpTermination::kNumericalFailure;
-    r.message = why;
+  Invalid why;
+  auto refused = [&r, &why](LpCall call) {
+    r.call = call;
+    r.invalid = why;
+    r.message = why.message();
     return r;
-  }
+  };
+  NodeLayout L;
+  if (!options.validate(&why)) return refused(LpCall::kInvalidOptions);
+  if (!make_node_layout(problem, options.nodes, &L, &why, options.spacing,
+                        options.grading))
+    return refused(LpCall::kInvalidProblem);
   const int n = static_cast<int>(L.position.size());
   r.nodes = n;
   DiscontinuityFactory factory(problem, L);
@@ -233,6 +238,10 @@ DloResult solve_dlo(const Problem& problem, const DloOptions& options) {
     }
   }
 
+  // An assembled model the backend refuses is this solver's bug, not the
+  // problem's: it is passed on as kInvalidModel.
+  r.call = s.call;
+  r.invalid = s.invalid;
   r.termination = s.termination;
   r.message = s.message;
   if (s.termination == LpTermination::kInfeasible)

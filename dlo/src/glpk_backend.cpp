@@ -72,12 +72,10 @@ class GlpkSolver final : public LpSolver {
   LpSolution solve(const LpModel& model, const LpOptions& options) override {
     const auto start = std::chrono::steady_clock::now();
     LpSolution s;
-    std::string why;
+    Invalid why;
     if (!model.validate(&why)) {
-      s.termination = LpTermination::kNumericalFailure;
-      s.message = "invalid model: " + why;
       release();
-      return s;
+      return refused_solution(LpCall::kInvalidModel, why, "");
     }
     TermOutScope quiet(options.verbose);
     const bool warm = extends_previous(model);

@@ -890,13 +890,10 @@ LpSolution InteriorPointLp::solve(const LpModel& model,
             .count();
     return s;
   };
+  Invalid why;
+  if (!model.validate(&why))
+    return finish(refused_solution(LpCall::kInvalidModel, why, "ipm"));
   LpSolution out;
-  std::string why;
-  if (!model.validate(&why)) {
-    out.termination = LpTermination::kNumericalFailure;
-    out.message = "ipm: invalid model: " + why;
-    return finish(out);
-  }
   const int m = model.rows, n = model.columns();
   InternalLp lp;
   const int empty_row = presolve(model, &lp);

@@ -175,13 +175,10 @@ class IpoptSolver final : public LpSolver {
 
  private:
   static LpSolution run(const LpModel& model, const LpOptions& options) {
+    Invalid why;
+    if (!model.validate(&why))
+      return refused_solution(LpCall::kInvalidModel, why, "");
     LpSolution s;
-    std::string why;
-    if (!model.validate(&why)) {
-      s.termination = LpTermination::kNumericalFailure;
-      s.message = "invalid model: " + why;
-      return s;
-    }
     const int n = model.columns();
     const int m = model.rows;
     if (n == 0) {

@@ -48,17 +48,10 @@ Vec2 velocity_of(const Problem& p, int edge) {
 }  // namespace
 
 bool make_node_layout(const Problem& problem, int target_nodes, NodeLayout* out,
-                      std::string* why, double requested_spacing,
-                      double grading) {
-  std::string reason;
-  if (!problem.validate(&reason)) {
-    *why = reason;
-    return false;
-  }
-  if (target_nodes < 4) {
-    *why = "nodes = " + std::to_string(target_nodes) + ": must be at least 4";
-    return false;
-  }
+                      Invalid* why, double requested_spacing, double grading) {
+  if (!problem.validate(why)) return false;
+  if (target_nodes < 4)
+    return refuse(why, "nodes", target_nodes, "must be at least 4");
   const auto& v = problem.vertices;
   double x0 = v[0].x, x1 = v[0].x, y0 = v[0].y, y1 = v[0].y;
   for (const Vec2& p : v) {
@@ -72,12 +65,10 @@ bool make_node_layout(const Problem& problem, int target_nodes, NodeLayout* out,
   const double gx = commensurate_unit(ux, tol), gy = commensurate_unit(uy, tol);
   const int mx = static_cast<int>(std::lround(w / gx)),
             my = static_cast<int>(std::lround(h / gy));
-  if (mx > 100000 || my > 100000) {
-    *why =
-        "the domain's vertices share no common lattice (coordinates not "
-        "commensurate)";
-    return false;
-  }
+  if (mx > 100000 || my > 100000)
+    return refuse(why, "domain",
+                  "its vertices share no common lattice (coordinates not "
+                  "commensurate)");
   // Area of the polygon fixes the spacing for the requested node count.
   double area = 0.0;
   for (std::size_t k = 0; k < v.size(); ++k)
@@ -94,20 +85,16 @@ bool make_node_layout(const Problem& problem, int target_nodes, NodeLayout* out,
   L.ny = ky * my;
   L.dx = w / L.nx;
   L.dy = h / L.ny;
-  if (!(grading >= 1.0 && grading <= 4.0)) {
-    *why = "grading = " + std::to_string(grading) + ": must be in [1, 4]";
-    return false;
-  }
+  if (!(grading >= 1.0 && grading <= 4.0))
+    return refuse(why, "grading", grading, "must be in [1, 4]");
   // Grading moves interior lattice columns only: vertices stay on the
   // lattice only if every vertex lies on the left or right edge.
   if (grading > 1.0)
     for (const Vec2& p : v)
-      if (std::abs(p.x - x0) > tol && std::abs(p.x - x1) > tol) {
-        *why =
-            "grading needs a domain whose vertices all lie on its left or "
-            "right edge";
-        return false;
-      }
+      if (std::abs(p.x - x0) > tol && std::abs(p.x - x1) > tol)
+        return refuse(why, "grading", grading,
+                      "needs a domain whose vertices all lie on its left or "
+                      "right edge");
   L.grading = grading;
   for (int i = 0; i <= L.nx; ++i)
     L.xs.push_back(

@@ -12,34 +12,31 @@
 
 namespace rampart::packing {
 
-bool ImcOptions::validate(const Rect& domain, int count,
-                          std::string* why) const {
-  std::ostringstream m;
+bool ImcOptions::validate(const Rect& domain, int count, Invalid* why) const {
   if (!(sd > 0.0) || !std::isfinite(sd))
-    m << "imc sd = " << sd << ": must be > 0";
-  else if (!(mean >= 0.0) || !std::isfinite(mean))
-    m << "imc mean = " << mean << ": must be >= 0";
-  else if (bins < 2)
-    m << "imc bins = " << bins << ": must be at least 2";
-  else if (max_attempts < 0)
-    m << "imc max_attempts = " << max_attempts << ": must be >= 0";
-  else if (tries_per_seed < 1)
-    m << "imc tries_per_seed = " << tries_per_seed << ": must be >= 1";
-  else if (!(tolerance >= 0.0))
-    m << "imc tolerance = " << tolerance << ": must be >= 0";
-  else if (descriptor == ImcDescriptor::kArea && count > 0) {
+    return refuse(why, "sd", sd, "must be > 0");
+  if (!(mean >= 0.0) || !std::isfinite(mean))
+    return refuse(why, "mean", mean, "must be >= 0");
+  if (bins < 2) return refuse(why, "bins", bins, "must be at least 2");
+  if (max_attempts < 0)
+    return refuse(why, "max_attempts", max_attempts, "must be >= 0");
+  if (tries_per_seed < 1)
+    return refuse(why, "tries_per_seed", tries_per_seed, "must be >= 1");
+  if (!(tolerance >= 0.0))
+    return refuse(why, "tolerance", tolerance, "must be >= 0");
+  if (descriptor == ImcDescriptor::kArea && count > 0) {
     const double tiled = domain.area() / count;
     if (std::abs(mean - tiled) > 0.02 * tiled)
-      m << "imc area mean = " << mean
-        << " m2: must be within 2 % of domain area / count = " << tiled
-        << " m2 (the cells tile the domain)";
+      return refuse(why, "mean", mean,
+                    "an area target must be within 2 % of domain area / "
+                    "count = " +
+                        invalid_value_text(tiled) +
+                        " m2 (the cells tile the domain)");
   } else if (descriptor == ImcDescriptor::kCircularity &&
              !(mean > 0.0 && mean <= 1.0)) {
-    m << "imc circularity mean = " << mean << ": must be in (0, 1]";
+    return refuse(why, "mean", mean, "a circularity target must be in (0, 1]");
   }
-  if (m.str().empty()) return true;
-  *why = m.str();
-  return false;
+  return true;
 }
 
 int imc_bin(const ImcOptions& o, double value) {

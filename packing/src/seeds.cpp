@@ -35,19 +35,11 @@ const char* seed_kind_name(SeedKind kind) {
   return "?";
 }
 
-bool SeedOptions::validate(std::string* why) const {
-  if (count < 1) {
-    *why = "count = " + std::to_string(count) + ": must be at least 1";
-    return false;
-  }
-  if (!(jitter >= 0.0 && jitter <= 1.0)) {
-    *why = "jitter = " + std::to_string(jitter) + ": must be in [0, 1]";
-    return false;
-  }
-  if (!std::isfinite(angle_deg)) {
-    *why = "angle: must be finite";
-    return false;
-  }
+bool SeedOptions::validate(Invalid* why) const {
+  if (count < 1) return refuse(why, "count", count, "must be at least 1");
+  if (!(jitter >= 0.0 && jitter <= 1.0))
+    return refuse(why, "jitter", jitter, "must be in [0, 1]");
+  if (!std::isfinite(angle_deg)) return refuse(why, "angle", "must be finite");
   return true;
 }
 

@@ -86,19 +86,17 @@ bool parse_shape_family(const std::string& name, ShapeFamily* f) {
   return true;
 }
 
-bool ShapeOptions::validate(std::string* why) const {
-  std::ostringstream m;
+bool ShapeOptions::validate(Invalid* why) const {
   if (!(size > 0.0) || !std::isfinite(size))
-    m << "size = " << size << ": must be a positive length";
-  else if (!(size_max >= size) || !std::isfinite(size_max))
-    m << "size_max = " << size_max << ": must be >= size (" << size << ")";
-  else if (!(aspect_ratio >= 1.0) || !std::isfinite(aspect_ratio))
-    m << "aspect_ratio = " << aspect_ratio << ": must be >= 1";
-  else if (vertices < 3 || vertices > 64)
-    m << "vertices = " << vertices << ": must be in [3, 64]";
-  if (m.str().empty()) return true;
-  *why = m.str();
-  return false;
+    return refuse(why, "size", size, "must be a positive length");
+  if (!(size_max >= size) || !std::isfinite(size_max))
+    return refuse(why, "size_max", size_max,
+                  "must be >= size (" + invalid_value_text(size) + ")");
+  if (!(aspect_ratio >= 1.0) || !std::isfinite(aspect_ratio))
+    return refuse(why, "aspect_ratio", aspect_ratio, "must be >= 1");
+  if (vertices < 3 || vertices > 64)
+    return refuse(why, "vertices", vertices, "must be in [3, 64]");
+  return true;
 }
 
 ParticleList make_particles(int count, const ShapeOptions& o) {

@@ -157,7 +157,7 @@ int sides_of(Vec2 v, const Rect& d) {
          (v.x == d.x1 ? 1 << kRight : 0) | (v.y == d.y1 ? 1 << kTop : 0);
 }
 
-bool fail(TessellationReport* report, std::string why);
+bool fail(TessellationReport* report, std::string why, std::string option = {});
 
 // Moves every merged group of vertices to one point: the mean of the
 // group, or the member on the domain's edges when there is one, so merged
@@ -189,16 +189,18 @@ bool place_merged_vertices(Merger* merger, std::vector<Vec2>* vertex,
     if (sides_of((*vertex)[anchor[r]], d) != sides[r])
       return fail(report,
                   "min_edge: merged vertices near a corner of the domain lie "
-                  "on two edges; use a smaller min_edge");
+                  "on two edges; use a smaller min_edge",
+                  "min_edge");
     (*vertex)[r] = (*vertex)[anchor[r]];
   }
   return true;
 }
 
-bool fail(TessellationReport* report, std::string why) {
+bool fail(TessellationReport* report, std::string why, std::string option) {
   if (report) {
     report->ok = false;
     report->error = std::move(why);
+    report->option = std::move(option);
   }
   return false;
 }
@@ -367,7 +369,8 @@ Packing tessellate(const Rect& domain, const std::vector<Vec2>& input_seeds,
       fail(report,
            "min_edge = " + std::to_string(options.min_edge) + " m: cell " +
                std::to_string(i) +
-               " would lose its convexity or vanish; use a smaller min_edge");
+               " would lose its convexity or vanish; use a smaller min_edge",
+           "min_edge");
       packing.cells.clear();
       return packing;
     }

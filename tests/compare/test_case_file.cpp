@@ -156,7 +156,7 @@ TEST(CaseSchema, RuleDescriptions) {
   EXPECT_EQ(find_field("wall.friction")->rule.describe(), "must be in [0, 1]");
   EXPECT_EQ(find_field("packing.chamfer")->rule.describe(),
             "must be in [0, 0.5)");
-  EXPECT_EQ(find_field("particles.size")->rule.describe(), "must be > 0");
+  EXPECT_EQ(find_field("dlo.gamma")->rule.describe(), "must be > 0");
   EXPECT_EQ(find_field("scene.seed")->rule.describe(), "must be >= 0");
   EXPECT_EQ(find_field("dem.preset")->rule.describe(),
             "must be one of fast | balanced | accurate");
@@ -180,7 +180,7 @@ TEST(CaseFile, NonDefaultValuesRoundTripExactly) {
   c.set("scene.kind", std::string("dlo-blocks"));
   c.set("scene.seed", std::int64_t{9007199254740993});
   c.set("particles.size", 0.1 + 0.2);
-  c.set("particles.size_max", 1e300);
+  c.set("dlo.cohesion", 1e300);
   c.set("packing.skin", 5e-324);
   c.set("packing.angle", -180.0);
   c.set("packing.imc.bins", std::int64_t{7});
@@ -296,8 +296,8 @@ TEST(CaseFile, OutOfRangeNamesKeyValueAndRule) {
                        "wall.friction = 1.3: must be in [0, 1]"));
   EXPECT_TRUE(Contains(load_error("[packing]\nchamfer = 0.5\n").what(),
                        "packing.chamfer = 0.5: must be in [0, 0.5)"));
-  EXPECT_TRUE(Contains(load_error("[particles]\nsize = 0\n").what(),
-                       "particles.size = 0.0: must be > 0"));
+  EXPECT_TRUE(Contains(load_error("[dlo]\ngamma = 0\n").what(),
+                       "dlo.gamma = 0.0: must be > 0"));
   EXPECT_TRUE(Contains(load_error("[scene]\nseed = -1\n").what(),
                        "scene.seed = -1: must be >= 0"));
   EXPECT_TRUE(Contains(load_error("[packing.imc]\nbins = 1\n").what(),
@@ -347,14 +347,14 @@ TEST(CaseOverrides, SetNestedKeys) {
       "[wall]\nfriction = 0.2\n",
       {"packing.imc.bins=7", "wall.friction=0.3", "scene.kind=pack",
        "particles.shape=\"disc\"", " dlo.adaptive = false ",
-       "output.snapshots=[0.1, 1]", "wall.velocity=1"});
+       "output.snapshots=[0.1, 1]", "wall.travel=1"});
   EXPECT_EQ(c.get_int("packing.imc.bins"), 7);
   EXPECT_EQ(c.get_double("wall.friction"), 0.3);  // override beats the file
   EXPECT_EQ(c.get_string("scene.kind"), "pack");
   EXPECT_EQ(c.get_string("particles.shape"), "disc");
   EXPECT_FALSE(c.get_bool("dlo.adaptive"));
   EXPECT_EQ(c.get_doubles("output.snapshots"), (std::vector<double>{0.1, 1}));
-  EXPECT_EQ(c.get_double("wall.velocity"), 1.0);
+  EXPECT_EQ(c.get_double("wall.travel"), 1.0);
 }
 
 TEST(CaseOverrides, StringFieldTakesUnquotedTextVerbatim) {

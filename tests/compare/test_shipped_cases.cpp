@@ -63,9 +63,10 @@ TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
       ASSERT_NO_THROW(b = wall_in_situ_packing_from_case(c));
       dlo::BlockWallGeometry g;
       dlo::BlockProblem p;
-      ASSERT_NO_THROW(
-          p = dlo::block_wall_problem(b.packing, block_wall_options(c), &g));
-      std::string why;
+      Invalid why;
+      ASSERT_TRUE(dlo::block_wall_problem(b.packing, block_wall_options(c), &p,
+                                          &g, &why))
+          << why;
       EXPECT_TRUE(p.validate(&why)) << why;
       EXPECT_GT(g.wall_contacts, 0);
     }

@@ -358,9 +358,9 @@ TEST(SmallStrainFit, IterationCapReportsNonConvergence) {
 TEST(SmallStrainFit, InvalidOptions) {
   SmallStrainFitOptions o;
   o.max_iterations = 0;
-  std::string why;
+  Invalid why;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_NE(why.find("max_iterations"), std::string::npos);
+  EXPECT_NE(why.message().find("max_iterations"), std::string::npos);
   const FitResult fit = fit_void_ratio_law(void_ratio_runs(), o);
   EXPECT_FALSE(fit.ok);
   EXPECT_EQ(fit.status, FitStatus::kInvalidOptions);

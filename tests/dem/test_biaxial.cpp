@@ -46,20 +46,20 @@ void print(const char* name, const BiaxialResult& r) {
 }
 
 TEST(Biaxial, InvalidOptionsNameTheField) {
-  std::string why;
+  Invalid why;
   BiaxialSceneOptions o;
   EXPECT_TRUE(o.validate(&why)) << why;
   o.biaxial.confining_pressure = -1;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why.rfind("biaxial.confining_pressure", 0), 0u) << why;
+  EXPECT_EQ(why.message().rfind("biaxial.confining_pressure", 0), 0u) << why;
   o = {};
   o.biaxial.servo_window = 0;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why.rfind("biaxial.servo_window", 0), 0u) << why;
+  EXPECT_EQ(why.message().rfind("biaxial.servo_window", 0), 0u) << why;
   o = {};
   o.dem.dt = 0;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why.rfind("dem.dt", 0), 0u) << why;
+  EXPECT_EQ(why.message().rfind("dem.dt", 0), 0u) << why;
   const BiaxialResult r = run_biaxial_scene(o);
   EXPECT_EQ(r.status.kind, Termination::kInvalidInput);
 }

@@ -17,19 +17,19 @@ using namespace rampart::dem::test;
 
 TEST(WorldOptions, ValidateNamesTheField) {
   WorldOptions o;
-  std::string why;
+  Invalid why;
   EXPECT_TRUE(o.validate(&why)) << why;
   o.dt = -1;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why, "dt = -1: must be > 0");
+  EXPECT_EQ(why.message(), "dt = -1: must be > 0");
   o = {};
   o.skin = 0.2;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why, "skin = 0.2: must be in [0, 0.05]");
+  EXPECT_EQ(why.message(), "skin = 0.2: must be in [0, 0.05]");
   o = {};
   o.guard.energy_factor = 0.5;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_NE(why.find("guard.energy_factor = 0.5"), std::string::npos);
+  EXPECT_NE(why.message().find("guard.energy_factor = 0.5"), std::string::npos);
   o = {};
   o.velocity_iterations = 0;
   EXPECT_THROW(World{o}, std::invalid_argument);

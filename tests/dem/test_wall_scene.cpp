@@ -62,24 +62,24 @@ void print(const char* name, const WallResult& r) {
 }
 
 TEST(WallScene, InvalidOptionsNameTheField) {
-  std::string why;
+  Invalid why;
   WallSceneOptions o;
   EXPECT_TRUE(o.validate(&why)) << why;
   o.wall.friction = 1.3;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why, "wall.friction = 1.3: must be in [0, 1]");
+  EXPECT_EQ(why.message(), "wall.friction = 1.3: must be in [0, 1]");
   o = {};
   o.wall.travel = 0.0;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why.rfind("wall.travel = 0", 0), 0u) << why;
+  EXPECT_EQ(why.message().rfind("wall.travel = 0", 0), 0u) << why;
   o = {};
   o.dem.dt = -1.0;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why.rfind("dem.dt", 0), 0u) << why;
+  EXPECT_EQ(why.message().rfind("dem.dt", 0), 0u) << why;
   o = {};
   o.output.snapshots = {0.01, -0.5};
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why.rfind("output.snapshots = -0.5", 0), 0u) << why;
+  EXPECT_EQ(why.message().rfind("output.snapshots = -0.5", 0), 0u) << why;
   // The scene reports it instead of running.
   o = {};
   o.particles.density = 0.0;

@@ -301,6 +301,15 @@ packing::Packing in_situ(int count, std::uint64_t seed, double chamfer) {
   return cut;
 }
 
+// The wall problem of a packing the builder must accept.
+BlockProblem wall_problem_of(const packing::Packing& pk,
+                             const BlockWallOptions& o, BlockWallGeometry* g) {
+  BlockProblem p;
+  Invalid why;
+  EXPECT_TRUE(block_wall_problem(pk, o, &p, g, &why)) << why;
+  return p;
+}
+
 TEST(Blocks, VoidFreePackingIsAtLeastAsStrongAsItsChamferedTwin) {
   // 400 cells of 1 m2 in a 40 m x 10 m backfill. Chamfering shortens every
   // contact (less lever arm against rotation) and lightens the blocks; the
@@ -310,10 +319,8 @@ TEST(Blocks, VoidFreePackingIsAtLeastAsStrongAsItsChamferedTwin) {
     BlockWallOptions o;
     o.wall_friction = 0.0;
     BlockWallGeometry g0, g1;
-    const BlockProblem full =
-        block_wall_problem(in_situ(400, seed, 0.0), o, &g0);
-    const BlockProblem cut =
-        block_wall_problem(in_situ(400, seed, 0.1), o, &g1);
+    const BlockProblem full = wall_problem_of(in_situ(400, seed, 0.0), o, &g0);
+    const BlockProblem cut = wall_problem_of(in_situ(400, seed, 0.1), o, &g1);
     const BlockResult r0 = solve_blocks(full), r1 = solve_blocks(cut);
     ASSERT_TRUE(r0.ok()) << r0.message;
     ASSERT_TRUE(r1.ok()) << r1.message;
@@ -339,7 +346,7 @@ TEST(Blocks, WallBuilderPlacesTheWallAboveTheRaiseInConditionB) {
   o.condition = 'B';
   o.raise = 2.5;
   BlockWallGeometry g;
-  const BlockProblem p = block_wall_problem(in_situ(400, 1, 0.0), o, &g);
+  const BlockProblem p = wall_problem_of(in_situ(400, 1, 0.0), o, &g);
   EXPECT_DOUBLE_EQ(g.retained_height, 7.5);
   int wall = 0, edge = 0;
   for (const BlockInterface& f : p.interfaces) {
@@ -359,7 +366,7 @@ TEST(Blocks, WallBuilderPlacesTheWallAboveTheRaiseInConditionB) {
   o.mode = WallMode::kActive;
   BlockWallGeometry ga;
   const BlockResult active =
-      solve_blocks(block_wall_problem(in_situ(400, 1, 0.0), o, &ga));
+      solve_blocks(wall_problem_of(in_situ(400, 1, 0.0), o, &ga));
   o.mode = WallMode::kPassive;
   const BlockResult passive = solve_blocks(p);
   ASSERT_TRUE(active.ok()) << active.message;

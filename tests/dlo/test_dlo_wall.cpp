@@ -41,7 +41,7 @@ struct WallRun {
 };
 
 WallRun run_wall(WallOptions w, DloOptions o) {
-  std::string why;
+  rampart::Invalid why;
   EXPECT_TRUE(w.validate(&why)) << why;
   WallRun r;
   r.result = solve_dlo(wall_problem(w), o);
@@ -259,23 +259,39 @@ TEST(DloWall, ConditionBHasSoilUnderTheWall) {
 }
 
 TEST(DloWall, InvalidInputNamesTheField) {
-  std::string why;
+  rampart::Invalid why;
   EXPECT_FALSE(wall(30.0, 31.0, WallMode::kPassive, 3).validate(&why));
-  EXPECT_NE(why.find("delta"), std::string::npos);
+  EXPECT_NE(why.message().find("delta"), std::string::npos);
   EXPECT_FALSE(wall(90.0, 0.0, WallMode::kPassive, 3).validate(&why));
-  EXPECT_NE(why.find("phi"), std::string::npos);
+  EXPECT_NE(why.message().find("phi"), std::string::npos);
   WallOptions w = wall(30.0, 0.0, WallMode::kPassive, 3);
   w.height = 0;
   EXPECT_FALSE(w.validate(&why));
-  EXPECT_NE(why.find("height"), std::string::npos);
+  EXPECT_NE(why.message().find("height"), std::string::npos);
   DloOptions o;
   o.nodes = 3;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_NE(why.find("nodes"), std::string::npos);
+  EXPECT_NE(why.message().find("nodes"), std::string::npos);
   o.nodes = 100;
   o.solver = "cplex";
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_NE(why.find("solver"), std::string::npos);
+  EXPECT_NE(why.message().find("solver"), std::string::npos);
+}
+
+// Refused options or a refused problem come back as a refused call naming
+// the field, not as a numerical failure of the LP.
+TEST(DloWall, RefusedInputIsACallStatusNotATermination) {
+  DloOptions o;
+  o.nodes = 3;
+  const Problem p = wall_problem(wall(30.0, 0.0, WallMode::kPassive, 3));
+  DloResult r = solve_dlo(p, o);
+  EXPECT_EQ(r.call, LpCall::kInvalidOptions);
+  EXPECT_EQ(r.invalid.field, "nodes");
+  Problem bad = p;
+  bad.soil.friction_deg = 95.0;
+  r = solve_dlo(bad, DloOptions{});
+  EXPECT_EQ(r.call, LpCall::kInvalidProblem);
+  EXPECT_EQ(r.invalid.field, "phi");
 }
 
 // The velocity field recovered from the jumps: a smooth passive wall

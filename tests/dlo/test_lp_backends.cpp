@@ -174,6 +174,33 @@ TEST(LpBackends, MalformedModelIsReportedNotFatal) {
   }
 }
 
+// An invalid model is the caller's error, told apart from the model's
+// status: every backend refuses the call instead of reporting a solve.
+TEST(LpBackends, InvalidModelIsARefusedCallNotASolveStatus) {
+  LpModel m(2);
+  m.rhs = {1, 1};
+  m.add_column(1, {{0, 1}});
+  m.add_column(1, {{2, 1}});  // row 2 of a 2-row model
+  for (const std::string& backend : lp_solver_names()) {
+    SCOPED_TRACE(backend);
+    const LpSolution s = make_lp_solver(backend)->solve(m, LpOptions{});
+    EXPECT_TRUE(s.refused());
+    EXPECT_EQ(s.call, LpCall::kInvalidModel);
+    EXPECT_EQ(s.invalid.field, "entry 1");
+  }
+  // A valid model is a proper call, whatever its status.
+  LpModel infeasible(1);
+  infeasible.rhs = {1};
+  infeasible.add_column(1, {{0, -1}});
+  for (const std::string& backend : lp_solver_names()) {
+    SCOPED_TRACE(backend);
+    const LpSolution s =
+        make_lp_solver(backend)->solve(infeasible, LpOptions{});
+    EXPECT_EQ(s.call, LpCall::kSolved);
+    EXPECT_FALSE(s.refused());
+  }
+}
+
 // LpModel does not forbid repeated rows within a column; GLPK would abort
 // on them, so the backend sums them as Ipopt's triplets do.
 TEST(LpBackends, RepeatedRowEntriesAreSummed) {

@@ -91,9 +91,9 @@ TEST(Imc, TargetBinsSumToOneAndMeanMustFitTheTiling) {
   double s = 0;
   for (double h : imc_target(o)) s += h;
   EXPECT_NEAR(s, 1.0, 1e-15);
-  std::string why;
+  rampart::Invalid why;
   EXPECT_TRUE(o.validate(kDomain, 400, &why)) << why;
   o.mean = 2.0;
   EXPECT_FALSE(o.validate(kDomain, 400, &why));
-  EXPECT_NE(why.find("mean"), std::string::npos);
+  EXPECT_NE(why.message().find("mean"), std::string::npos);
 }

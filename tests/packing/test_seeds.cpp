@@ -57,11 +57,11 @@ TEST(Seeds, GridPutsOneSeedInEachBlock) {
 TEST(Seeds, ValidationNamesTheOption) {
   SeedOptions o;
   o.count = 0;
-  std::string why;
+  rampart::Invalid why;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_NE(why.find("count"), std::string::npos);
+  EXPECT_NE(why.message().find("count"), std::string::npos);
   o.count = 5;
   o.jitter = 1.5;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_NE(why.find("jitter"), std::string::npos);
+  EXPECT_NE(why.message().find("jitter"), std::string::npos);
 }

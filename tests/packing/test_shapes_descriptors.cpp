@@ -135,8 +135,8 @@ TEST(Shapes, HexagonsDiscsAndSizeRanges) {
   EXPECT_GT(hi, 1.55);
   const ParticleShape h = hexagon_shape(1.0);
   EXPECT_NEAR(h.area(), 3 * std::sqrt(3.0) / 2 * 0.25, 1e-14);
-  std::string why;
+  rampart::Invalid why;
   o.size_max = 0.3;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_NE(why.find("size_max"), std::string::npos);
+  EXPECT_NE(why.message().find("size_max"), std::string::npos);
 }

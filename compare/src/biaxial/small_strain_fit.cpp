@@ -291,9 +291,9 @@ bool check_runs(const std::vector<SmallStrainRun>& runs, int parameters,
                 const std::function<std::string(const SmallStrainRun&)>& extra,
                 FitResult* fail) {
   const int points = static_cast<int>(runs.size());
-  std::string why;
+  Invalid why;
   if (!o.validate(&why)) {
-    *fail = failure(FitStatus::kInvalidOptions, why, points);
+    *fail = failure(FitStatus::kInvalidOptions, why.message(), points);
     return false;
   }
   if (points < parameters + 1) {
@@ -403,23 +403,14 @@ FitResult finish(const Problem& p, const LmOutcome& lm, const Vec& y,
 
 }  // namespace
 
-bool SmallStrainFitOptions::validate(std::string* why) const {
-  auto fail = [&](const std::string& text) {
-    if (why) *why = text;
-    return false;
-  };
-  if (max_iterations < 1) {
-    return fail("max_iterations = " + std::to_string(max_iterations) +
-                ": must be at least 1");
-  }
-  if (!(step_tolerance >= 0.0 && step_tolerance < 1.0)) {
-    return fail("step_tolerance = " + describe(step_tolerance) +
-                ": must be in [0, 1)");
-  }
-  if (!(gradient_tolerance >= 0.0 && gradient_tolerance < 1.0)) {
-    return fail("gradient_tolerance = " + describe(gradient_tolerance) +
-                ": must be in [0, 1)");
-  }
+bool SmallStrainFitOptions::validate(Invalid* why) const {
+  if (max_iterations < 1)
+    return refuse(why, "max_iterations", max_iterations, "must be at least 1");
+  if (!(step_tolerance >= 0.0 && step_tolerance < 1.0))
+    return refuse(why, "step_tolerance", step_tolerance, "must be in [0, 1)");
+  if (!(gradient_tolerance >= 0.0 && gradient_tolerance < 1.0))
+    return refuse(why, "gradient_tolerance", gradient_tolerance,
+                  "must be in [0, 1)");
   return true;
 }
 

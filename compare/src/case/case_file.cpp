@@ -175,9 +175,8 @@ FieldValue convert(const FieldSpec& field, const toml::node& n,
 
 void set_checked(Case& c, const FieldSpec& field, FieldValue value,
                  const std::string& at) {
-  if (auto why = check_field(field, value)) {
-    throw InputError(at + *why, std::string(field.key));
-  }
+  if (auto why = check_field(field, value))
+    throw InputError(*why, std::string(field.key), at);
   c.set(field.key, std::move(value));
 }
 
@@ -322,19 +321,18 @@ void Case::set(std::string_view key, FieldValue value) {
     throw std::logic_error("Case::set: field '" + std::string(key) + "' is " +
                            std::string(expected_text(field.type())));
   }
-  if (auto why = check_field(field, value)) {
+  if (auto why = check_field(field, value))
     throw InputError(*why, std::string(key));
-  }
   values_[i] = std::move(value);
 }
 
 void Case::validate() const {
   for (const CrossFieldRule& rule : cross_field_rules()) {
     if (!rule.holds(*this)) {
-      throw InputError(std::string(rule.key) + " = " +
-                           to_toml_literal(get(rule.key)) + ": " +
-                           std::string(rule.rule),
-                       std::string(rule.key));
+      const std::string key(rule.key);
+      throw InputError(
+          Invalid{key, to_toml_literal(get(rule.key)), std::string(rule.rule)},
+          key);
     }
   }
 }

@@ -14,6 +14,9 @@
 namespace rampart::compare {
 namespace {
 
+// The largest value an int module field holds (counts fed to `int`s).
+constexpr double kIntMax = 2147483647.0;
+
 // Rule builders, so each schema row stays one readable line.
 Bound closed(double v) { return {v, true}; }
 Bound open(double v) { return {v, false}; }
@@ -49,6 +52,10 @@ FieldSpec reals(std::string_view key, std::vector<double> def, Rule rule,
   return {key, std::move(def), std::move(rule), doc};
 }
 
+// Each bound is the module's (the wall and biaxial scenes, dlo::WallOptions,
+// dlo::DloOptions, dlo::BlockWallOptions, the packing options) or tighter,
+// never looser: a value the schema admits is one the engine can take.
+// tests/compare/test_schema_bounds.cpp ties every row to its module.
 // clang-format off
 std::vector<FieldSpec> build_schema() {
   return {
@@ -56,56 +63,56 @@ std::vector<FieldSpec> build_schema() {
     integer("scene.seed", 1, at_least(0), "every random choice derives from it"),
 
     text("particles.shape", "dodecagon", one_of({"disc", "dodecagon", "hexagon", "ngon", "voronoi"}), "particle shape"),
-    real("particles.size", 1.0, above(0), "m; bounding-circle diameter (voronoi: equivalent diameter)"),
-    real("particles.size_max", 1.0, above(0), "m; > size makes a uniform size range (polysized)"),
-    real("particles.aspect_ratio", 1.0, at_least(1), "-; elongation (length / width), 1 = isotropic"),
+    real("particles.size", 1.0, in(0.01, 100), "m; bounding-circle diameter (voronoi: equivalent diameter)"),
+    real("particles.size_max", 1.0, in(0.01, 100), "m; > size makes a uniform size range (polysized)"),
+    real("particles.aspect_ratio", 1.0, in(1, 10), "-; elongation (length / width), 1 = isotropic"),
     integer("particles.vertices", 12, in(3, 64), "-; vertex count for ngon / dodecagon"),
-    real("particles.density", 2660.0, above(0), "kg/m3"),
+    real("particles.density", 2660.0, range(open(0), closed(1e6)), "kg/m3"),
     real("particles.friction", 0.4663, in(0, 1), "-; inter-particle friction coefficient during testing"),
 
     text("packing.method", "deposition", one_of({"deposition", "in_situ"}), "how a voronoi / in-situ backfill is placed"),
     text("packing.seeds", "halton", one_of({"uniform", "halton", "grid", "rotated-grid"}), "seed point generator"),
     real("packing.chamfer", 0.0, range(closed(0), open(0.5)), "-; corner cut as a fraction of each edge"),
-    real("packing.skin", 0.001, at_least(0), "m; inset of each cell (gap between neighbours)"),
+    real("packing.skin", 0.001, in(0, 0.05), "m; inset of each cell (gap between neighbours)"),
     real("packing.min_edge", 0.0, at_least(0), "m; tessellation edges shorter than this collapse (0.003 keeps Box2D's 0.0025 m weld away)"),
     real("packing.width", 20.0, above(0), "m; tessellation domain width (pack scene)"),
     real("packing.height", 20.0, above(0), "m; tessellation domain height (pack scene)"),
-    integer("packing.count", 400, at_least(1), "-; number of seeds / cells"),
+    integer("packing.count", 400, in(1, kIntMax), "-; number of seeds / cells"),
     real("packing.angle", 60.0, in(-180, 180), "deg; rotation of the rotated-grid seeds"),
     real("packing.jitter", 1.0, in(0, 1), "-; fraction of a grid block a grid seed may wander"),
     text("packing.imc.target", "none", one_of({"none", "area", "circularity"}), "descriptor the IMC fits to a normal distribution"),
     real("packing.imc.mean", 0.0, at_least(0), "target mean (area: m2; circularity: -)"),
     real("packing.imc.sd", 0.0, at_least(0), "target standard deviation, units of the mean"),
     integer("packing.imc.bins", 20, in(2, 1000), "-; histogram bins of the discrepancy measure"),
-    integer("packing.imc.max_attempts", 20000, at_least(0), "-; total seed-move attempts"),
-    integer("packing.imc.tries_per_seed", 10, at_least(1), "-; move attempts per seed before the next one"),
+    integer("packing.imc.max_attempts", 20000, in(0, kIntMax), "-; total seed-move attempts"),
+    integer("packing.imc.tries_per_seed", 10, in(1, kIntMax), "-; move attempts per seed before the next one"),
     real("packing.imc.tolerance", 0.0, at_least(0), "-; stop once the discrepancy drops to it"),
 
     text("dem.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets dt and the iterations the case leaves out (fast 1/30 s, 4, 2; balanced 1/60 s, 8, 3; accurate 1/120 s, 16, 6)"),
-    real("dem.dt", 0.0166667, above(0), "s; time step"),
-    integer("dem.velocity_iterations", 8, at_least(1), "-; Box2D velocity iterations per step"),
-    integer("dem.position_iterations", 3, at_least(0), "-; Box2D position iterations per step"),
-    real("dem.gravity", 0.1, above(0), "m/s2; deposition gravity"),
+    real("dem.dt", 0.0166667, range(open(0), closed(0.1)), "s; time step"),
+    integer("dem.velocity_iterations", 8, in(1, 1000), "-; Box2D velocity iterations per step"),
+    integer("dem.position_iterations", 3, in(1, 1000), "-; Box2D position iterations per step"),
+    real("dem.gravity", 0.1, range(open(0), closed(100)), "m/s2; deposition gravity"),
     real("dem.deposition_friction", 0.1, in(0, 1), "-; inter-particle friction while depositing"),
 
     text("wall.mode", "passive", one_of({"passive", "active"}), "wall moves into (passive) or away from (active) the backfill"),
     text("wall.condition", "B", one_of({"A", "B"}), "wall boundary condition"),
-    integer("wall.height_particles", 20, at_least(1), "-; backfill height in particle sizes"),
+    integer("wall.height_particles", 20, in(2, 1000), "-; backfill height in particle sizes"),
     text("wall.width_from", "ratio", one_of({"ratio", "mechanism"}), "ratio: W = width_ratio x H; mechanism: W = the Coulomb wedge's reach at mechanism_phi (with the wall contacts' friction) + width_margin"),
-    real("wall.mechanism_phi", 35.0, range(open(0), open(90)), "deg; the friction angle the backfill is expected to mobilise (width_from = mechanism)"),
+    real("wall.mechanism_phi", 35.0, range(open(0), closed(80)), "deg; the friction angle the backfill is expected to mobilise (width_from = mechanism); nearer 90 the passive wedge outreaches the scene's widest box (100 H)"),
     real("wall.width_margin", 5.0, in(0, 1000), "particle sizes beyond the wedge's reach (width_from = mechanism)"),
-    real("wall.width_ratio", 4.0, above(0), "-; backfill width / height"),
+    real("wall.width_ratio", 4.0, in(0.5, 100), "-; backfill width / height"),
     real("wall.friction", 0.0, in(0, 1), "-; wall's local friction coefficient tan(delta_w)"),
-    real("wall.velocity", 0.006, above(0), "m/s; wall speed"),
+    real("wall.velocity", 0.006, range(open(0), closed(0.1)), "m/s; wall speed"),
     real("wall.travel", 0.25, range(open(0), closed(1)), "-; wall travel as a fraction of the backfill width"),
     text("wall.stop", "travel", one_of({"travel", "settled"}), "travel: the wall moves the whole travel; settled: it stops once K has settled (three windows after the peak agree within settle_tolerance; travel is the cap)"),
     real("wall.settle_window", 0.05, range(open(0), closed(1)), "d/H; width of each of the three windows of the settle rule"),
     real("wall.settle_tolerance", 0.1, range(open(0), closed(1)), "-; the three windows' mean K may differ by this fraction of their mean"),
 
-    integer("biaxial.width_particles", 40, at_least(1), "-; specimen width in particle sizes (scaling ratio)"),
-    real("biaxial.confining_pressure", 1000.0, above(0), "Pa"),
-    real("biaxial.platen_velocity", 0.005, above(0), "m/s"),
-    real("biaxial.axial_strain_limit", 0.15, range(open(0), open(1)), "-; test stops at this axial strain"),
+    integer("biaxial.width_particles", 40, in(4, 1000), "-; specimen width in particle sizes (scaling ratio)"),
+    real("biaxial.confining_pressure", 1000.0, range(open(0), closed(1e9)), "Pa"),
+    real("biaxial.platen_velocity", 0.005, range(open(0), closed(0.1)), "m/s"),
+    real("biaxial.axial_strain_limit", 0.15, range(open(0), closed(0.5)), "-; test stops at this axial strain"),
     text("biaxial.protocol", "strength", one_of({"strength", "small-strain"}), "strength: shear to axial_strain_limit; small-strain: to deviatoric_strain_limit and report G0"),
     real("biaxial.deviatoric_strain_limit", 2e-5, range(open(0), closed(0.1)), "-; small-strain stop, (e1 - e3) / 2 (0.002 %)"),
     real("biaxial.platen_friction", 0.4663, in(0, 2), "-; friction of both platens"),
@@ -115,7 +122,7 @@ std::vector<FieldSpec> build_schema() {
     real("biaxial.confinement_tolerance", 0.01, range(open(0), closed(0.5)), "-; relative; confinement ends once the stress holds within it"),
 
     text("dlo.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets nodes and adaptive where the case leaves them out (fast 500, balanced 2000, accurate 8000 nodes; adaptive)"),
-    integer("dlo.nodes", 2000, at_least(4), "-; target number of nodes"),
+    integer("dlo.nodes", 2000, in(4, kIntMax), "-; target number of nodes"),
     text("dlo.solver", "ipm", one_of({"ipm", "glpk", "ipopt"}), "LP solver"),
     boolean("dlo.adaptive", true, "add candidate lines and re-solve"),
     real("dlo.tolerance", 1e-9, range(open(0), open(1e-3)), "-; relative LP tolerance and pricing threshold of the adaptive rounds"),
@@ -143,7 +150,7 @@ std::vector<FieldSpec> build_schema() {
     reals("compare.wall_frictions", {}, in(0, 1), "-; further tan(delta_w) of the K - tan(delta) series (DEM seeds and DLO at phi_crit each); wall.friction is always in it"),
     text("compare.conditions", "wall", one_of({"wall", "both"}), "wall: the series in wall.condition only; both: in conditions A and B"),
 
-    real("output.interval", 0.001, above(0), "d/H (wall) or axial strain (biaxial) between series rows"),
+    real("output.interval", 0.001, range(open(0), closed(1)), "d/H (wall) or axial strain (biaxial) between series rows"),
     reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H (wall) or axial strain (biaxial) of each snapshot"),
     real("output.void_ratio_cell", 2.0, in(0.25, 100), "particle sizes; side of the local void-ratio grid cells of a wall snapshot"),
   };
@@ -298,18 +305,17 @@ bool is_schema_table(std::string_view key) {
   return false;
 }
 
-std::optional<std::string> check_field(const FieldSpec& field,
-                                       const FieldValue& value) {
-  const std::string head = std::string(field.key) + " = ";
+std::optional<Invalid> check_field(const FieldSpec& field,
+                                   const FieldValue& value) {
+  const std::string key(field.key);
   // `shown` is the value as the message prints it: an int field's value
   // must not appear as a float.
-  const auto check_number =
-      [&](double v, const std::string& where,
-          const std::string& shown) -> std::optional<std::string> {
-    if (!std::isfinite(v)) return where + shown + ": must be finite";
-    if (!field.rule.admits(v)) {
-      return where + shown + ": " + field.rule.describe();
-    }
+  const auto check_number = [&](double v, const std::string& where,
+                                std::string shown) -> std::optional<Invalid> {
+    if (!std::isfinite(v))
+      return Invalid{where, std::move(shown), "must be finite"};
+    if (!field.rule.admits(v))
+      return Invalid{where, std::move(shown), field.rule.describe()};
     return std::nullopt;
   };
   switch (field.type()) {
@@ -317,23 +323,22 @@ std::optional<std::string> check_field(const FieldSpec& field,
       return std::nullopt;
     case FieldType::kInt: {
       const std::int64_t i = std::get<std::int64_t>(value);
-      return check_number(static_cast<double>(i), head, std::to_string(i));
+      return check_number(static_cast<double>(i), key, std::to_string(i));
     }
     case FieldType::kDouble: {
       const double d = std::get<double>(value);
-      return check_number(d, head, toml_float(d));
+      return check_number(d, key, toml_float(d));
     }
     case FieldType::kString: {
       const std::string& s = std::get<std::string>(value);
       if (field.rule.admits(s)) return std::nullopt;
-      return head + toml_string(s) + ": " + field.rule.describe();
+      return Invalid{key, toml_string(s), field.rule.describe()};
     }
     case FieldType::kDoubles: {
       const auto& list = std::get<std::vector<double>>(value);
       for (std::size_t i = 0; i < list.size(); ++i) {
-        auto why = check_number(
-            list[i], std::string(field.key) + "[" + std::to_string(i) + "] = ",
-            toml_float(list[i]));
+        auto why = check_number(list[i], key + "[" + std::to_string(i) + "]",
+                                toml_float(list[i]));
         if (why) return why;
       }
       return std::nullopt;

@@ -131,6 +131,10 @@ Error::Error(ExitCode code, const std::string& message)
 InputError::InputError(const std::string& message, std::string key)
     : Error(ExitCode::kInvalidInput, message), key_(std::move(key)) {}
 
+InputError::InputError(const Invalid& why, std::string key,
+                       std::string_view where)
+    : InputError(std::string(where) + why.message(), std::move(key)) {}
+
 SolveError::SolveError(const std::string& message)
     : Error(ExitCode::kSolveFailed, message) {}
 

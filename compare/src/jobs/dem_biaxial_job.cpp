@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "jobs/case_keys.hpp"
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
@@ -93,8 +94,9 @@ dem::BiaxialSceneOptions dem_biaxial_options(const Case& c) {
   b.confinement_tolerance = c.get_double("biaxial.confinement_tolerance");
   read_scene_groups(c, &o.particles, &o.packing, &o.dem);
   o.output.interval = c.get_double("output.interval");
-  std::string why;
-  if (!o.validate(&why)) throw InputError(why, why.substr(0, why.find(' ')));
+  // The scene names its fields by their case keys ("biaxial.servo_gain").
+  Invalid why;
+  if (!o.validate(&why)) throw_refused(why, {});
   return o;
 }
 

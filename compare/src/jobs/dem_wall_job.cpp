@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "jobs/case_keys.hpp"
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
@@ -162,10 +163,17 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   o.output.interval = c.get_double("output.interval");
   o.output.snapshots = c.get_doubles("output.snapshots");
   o.output.void_ratio_cell = c.get_double("output.void_ratio_cell");
-  std::string why;
+  Invalid why;
   if (!o.validate(&why)) {
-    // The scene names fields by their case keys ("wall.friction = ...").
-    throw InputError(why, why.substr(0, why.find(' ')));
+    // The width of a mechanism-sized backfill is derived: blame the choice
+    // that derived it, quoting the derived value.
+    if (why.field == "wall.width_ratio" &&
+        c.get_string("wall.width_from") == "mechanism")
+      throw InputError(why, "wall.width_from",
+                       "wall.width_from = \"mechanism\": the Coulomb "
+                       "wedge's reach gives ");
+    // The scene names its fields by their case keys ("wall.friction").
+    throw_refused(why, {});
   }
   return o;
 }

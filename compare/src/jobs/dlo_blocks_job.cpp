@@ -3,6 +3,7 @@
 #include <fstream>
 #include <string>
 
+#include "jobs/case_keys.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
@@ -39,6 +40,31 @@ packing::Packing read_packing(const std::string& path) {
   }
 }
 
+// The case keys that feed dlo::BlockWallOptions, by its field names.
+constexpr CaseKey kBlockKeys[] = {
+    {"condition", "wall.condition"},
+    {"friction", "particles.friction"},
+    {"cohesion", "blocks.cohesion"},
+    {"wall_friction", "wall.friction"},
+    {"base_friction", "blocks.base_friction"},
+    {"unit_weight", "particles.density"},
+    {"raise", "dlo.raise"},
+    {"surcharge", "blocks.surcharge"},
+};
+
+constexpr CaseKey kSolverKey[] = {{"solver", "dlo.solver"}};
+
+// A packing read from blocks.packing is the user's: what its blocks break
+// is that key's fault. The case's own packing was built here, so then it is
+// an internal error.
+[[noreturn]] void throw_packing_refused(const Invalid& why,
+                                        const std::string& path) {
+  if (!path.empty())
+    throw InputError(why, "blocks.packing",
+                     "blocks.packing = \"" + path + "\": ");
+  throw_refused(why, kBlockKeys, "block wall: ");
+}
+
 }  // namespace
 
 dlo::BlockWallOptions block_wall_options(const Case& c) {
@@ -54,6 +80,8 @@ dlo::BlockWallOptions block_wall_options(const Case& c) {
   const double raise = c.get_double("dlo.raise");
   o.raise = raise > 0 ? raise : -1.0;
   o.surcharge = c.get_double("blocks.surcharge");
+  Invalid why;
+  if (!o.validate(&why)) throw_refused(why, kBlockKeys);
   return o;
 }
 
@@ -74,14 +102,28 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
   const dlo::BlockWallOptions o = block_wall_options(c);
   dlo::BlockWallGeometry g;
   dlo::BlockProblem problem;
-  try {
-    problem = dlo::block_wall_problem(pk, o, &g);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("block wall: ") + e.what());
+  Invalid why;
+  if (!dlo::block_wall_problem(pk, o, &problem, &g, &why)) {
+    if (why.field == "packing") throw_packing_refused(why, path);
+    throw_refused(why, kBlockKeys, "block wall: ");
   }
   dlo::BlockSolveOptions so;
   so.solver = c.get_string("dlo.solver");
   const dlo::BlockResult r = dlo::solve_blocks(problem, so);
+  // A refused call is never a failed solve (exit 3): see dlo_job.cpp.
+  switch (r.call) {
+    case dlo::LpCall::kSolved:
+      break;
+    case dlo::LpCall::kInvalidProblem:
+      throw_packing_refused(r.invalid, path);
+    case dlo::LpCall::kInvalidOptions:
+      throw_refused(r.invalid, kSolverKey);
+    case dlo::LpCall::kInvalidModel:
+      throw Error(ExitCode::kFailure,
+                  "internal error: the block analysis built an LP its solver "
+                  "refused: " +
+                      r.message);
+  }
   if (!r.ok())
     throw SolveError(std::string("block analysis ") +
                      dlo::termination_name(r.termination) + ": " + r.message);

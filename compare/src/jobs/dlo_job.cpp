@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
+#include "jobs/case_keys.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/dlo/mechanism.hpp"
@@ -12,15 +14,26 @@
 namespace rampart::compare {
 namespace {
 
-// The case key a wall-validation message is about (messages start with
-// the quantity's name).
-std::string key_of(const std::string& why) {
-  for (const char* k : {"phi", "delta", "height", "width", "raise", "gamma",
-                        "cohesion", "base_phi", "surcharge"})
-    if (why.rfind(k, 0) == 0) return std::string("dlo.") + k;
-  if (why.rfind("condition", 0) == 0) return "wall.condition";
-  return "dlo";
-}
+// The case keys that feed dlo::WallOptions (and the Problem built from it)
+// and dlo::DloOptions, by the modules' field names.
+constexpr CaseKey kWallKeys[] = {
+    {"phi", "dlo.phi"},
+    {"delta", "dlo.delta"},
+    {"height", "dlo.height"},
+    {"width", "dlo.width"},
+    {"raise", "dlo.raise"},
+    {"gamma", "dlo.gamma"},
+    {"cohesion", "dlo.cohesion"},
+    {"base_phi", "dlo.base_phi"},
+    {"surcharge", "dlo.surcharge"},
+    {"condition", "wall.condition"},
+};
+constexpr CaseKey kSolverKeys[] = {
+    {"nodes", "dlo.nodes"},
+    {"solver", "dlo.solver"},
+    {"tolerance", "dlo.tolerance"},
+    {"time_limit", "dlo.time_limit"},
+};
 
 nlohmann::json solve_summary(const dlo::DloResult& r,
                              const dlo::DloOptions& o) {
@@ -37,8 +50,25 @@ nlohmann::json solve_summary(const dlo::DloResult& r,
           {"rampart_version", kVersion}};
 }
 
-dlo::DloResult solve_or_throw(const dlo::Problem& p, const dlo::DloOptions& o) {
+// A refused call is the input's fault (options, problem: exit 2 under the
+// case key) or the assembly's (an invalid LP model: exit 1), never a solve
+// that failed; only a solved model that is not optimal is exit 3.
+dlo::DloResult solve_or_throw(const dlo::Problem& p, const dlo::DloOptions& o,
+                              std::span<const CaseKey> problem_keys) {
   dlo::DloResult r = dlo::solve_dlo(p, o);
+  switch (r.call) {
+    case dlo::LpCall::kSolved:
+      break;
+    case dlo::LpCall::kInvalidOptions:
+      throw_refused(r.invalid, kSolverKeys, "DLO options: ");
+    case dlo::LpCall::kInvalidProblem:
+      throw_refused(r.invalid, problem_keys, "DLO problem: ");
+    case dlo::LpCall::kInvalidModel:
+      throw Error(ExitCode::kFailure,
+                  "internal error: the DLO assembled an LP its solver "
+                  "refused: " +
+                      r.message);
+  }
   if (r.termination != dlo::LpTermination::kOptimal) {
     const std::string why = std::string("DLO ") +
                             dlo::termination_name(r.termination) + ": " +
@@ -93,11 +123,8 @@ dlo::WallOptions dlo_wall_options(const Case& c) {
   w.wall_friction_deg = c.get_double("dlo.delta");
   w.base_friction_deg = c.get_double("dlo.base_phi");
   w.surcharge = c.get_double("dlo.surcharge");
-  std::string why;
-  if (!w.validate(&why)) {
-    const std::string key = key_of(why);
-    throw InputError((key == "wall.condition" ? "wall." : "dlo.") + why, key);
-  }
+  Invalid why;
+  if (!w.validate(&why)) throw_refused(why, kWallKeys);
   return w;
 }
 
@@ -113,11 +140,13 @@ Case dlo_wall_case_for(const Case& c, double phi_deg, double delta_deg) {
 
 dlo::DloOptions dlo_solver_options(const Case& c) {
   dlo::DloOptions o;
-  o.nodes = static_cast<int>(c.get_int("dlo.nodes"));
+  o.nodes = int_field(c, "dlo.nodes");
   o.solver = c.get_string("dlo.solver");
   o.adaptive = c.get_bool("dlo.adaptive");
   o.time_limit = c.get_double("dlo.time_limit");
   o.tolerance = c.get_double("dlo.tolerance");
+  Invalid why;
+  if (!o.validate(&why)) throw_refused(why, kSolverKeys);
   return o;
 }
 
@@ -131,7 +160,7 @@ nlohmann::json run_dlo_wall_job(const Case& c,
   const dlo::WallOptions w = dlo_wall_options(c);
   const dlo::DloOptions o = dlo_solver_options(c);
   const dlo::Problem p = dlo::wall_problem(w);
-  const dlo::DloResult r = solve_or_throw(p, o);
+  const dlo::DloResult r = solve_or_throw(p, o, kWallKeys);
   // The block moves along +x (passive) or -x (active); the force on the
   // wall from the soil is what holds it, so active flips the sign.
   const double wall_force =
@@ -154,11 +183,13 @@ nlohmann::json run_dlo_wall_job(const Case& c,
 nlohmann::json run_dlo_footing_job(const dlo::FootingOptions& f,
                                    const dlo::DloOptions& o,
                                    const std::filesystem::path& dir) {
-  std::string why;
+  Invalid why;
   if (!f.validate(&why)) throw InputError(why, "footing");
   if (!o.validate(&why)) throw InputError(why, "dlo");
   const dlo::Problem p = dlo::footing_problem(f);
-  const dlo::DloResult r = solve_or_throw(p, o);
+  // The footing's options were checked above: a problem refused now is the
+  // builder's fault, which no case key names.
+  const dlo::DloResult r = solve_or_throw(p, o, {});
   nlohmann::json s = solve_summary(r, o);
   s["scene"] = "dlo-footing";
   // The model is the half footing: the full collapse load is twice its force.

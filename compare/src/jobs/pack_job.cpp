@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "jobs/case_keys.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/packing/chamfer.hpp"
 #include "rampart/packing/descriptors.hpp"
@@ -19,32 +20,59 @@ namespace pk = rampart::packing;
 
 namespace {
 
-pk::SeedOptions seed_options(const Case& c) {
+// The case keys that feed pk::SeedOptions and pk::ImcOptions.
+constexpr CaseKey kSeedKeys[] = {
+    {"count", "packing.count"},
+    {"jitter", "packing.jitter"},
+    {"angle", "packing.angle"},
+};
+constexpr CaseKey kImcKeys[] = {
+    {"mean", "packing.imc.mean"},
+    {"sd", "packing.imc.sd"},
+    {"bins", "packing.imc.bins"},
+    {"max_attempts", "packing.imc.max_attempts"},
+    {"tries_per_seed", "packing.imc.tries_per_seed"},
+    {"tolerance", "packing.imc.tolerance"},
+};
+
+}  // namespace
+
+pk::SeedOptions pack_seed_options(const Case& c) {
   pk::SeedOptions o;
   if (!pk::parse_seed_kind(c.get_string("packing.seeds"), &o.kind))
     throw InputError("packing.seeds: unknown seed kind", "packing.seeds");
-  o.count = static_cast<int>(c.get_int("packing.count"));
+  o.count = int_field(c, "packing.count");
   o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed"));
   o.angle_deg = c.get_double("packing.angle");
   o.jitter = c.get_double("packing.jitter");
+  Invalid why;
+  if (!o.validate(&why)) throw_refused(why, kSeedKeys);
   return o;
 }
 
-pk::ImcOptions imc_options(const Case& c) {
+pk::ImcOptions pack_imc_options(const Case& c) {
   pk::ImcOptions o;
   o.descriptor = c.get_string("packing.imc.target") == "area"
                      ? pk::ImcDescriptor::kArea
                      : pk::ImcDescriptor::kCircularity;
   o.mean = c.get_double("packing.imc.mean");
   o.sd = c.get_double("packing.imc.sd");
-  o.bins = static_cast<int>(c.get_int("packing.imc.bins"));
-  o.max_attempts = static_cast<int>(c.get_int("packing.imc.max_attempts"));
-  o.tries_per_seed = static_cast<int>(c.get_int("packing.imc.tries_per_seed"));
+  o.bins = int_field(c, "packing.imc.bins");
+  o.max_attempts = int_field(c, "packing.imc.max_attempts");
+  o.tries_per_seed = int_field(c, "packing.imc.tries_per_seed");
   o.tolerance = c.get_double("packing.imc.tolerance");
   // A stream of its own, so the seeds and the moves never share draws.
   o.seed = static_cast<std::uint64_t>(c.get_int("scene.seed")) * 2 + 1;
   return o;
 }
+
+void check_imc_options(const pk::ImcOptions& o, const pk::Rect& domain,
+                       int seeds) {
+  Invalid why;
+  if (!o.validate(domain, seeds, &why)) throw_refused(why, kImcKeys);
+}
+
+namespace {
 
 std::string imc_series(const pk::ImcResult& r) {
   CsvWriter csv({"iteration", "attempts", "accepted", "error"});
@@ -86,7 +114,7 @@ PackResult make_pack(const Case& c) {
   const auto t0 = std::chrono::steady_clock::now();
   const pk::Rect domain{0.0, 0.0, c.get_double("packing.width"),
                         c.get_double("packing.height")};
-  const pk::SeedOptions so = seed_options(c);
+  const pk::SeedOptions so = pack_seed_options(c);
   std::vector<pk::Vec2> seeds = pk::make_seeds(domain, so);
   if (seeds.empty())
     throw InputError("packing.count = " + std::to_string(so.count) +
@@ -96,10 +124,8 @@ PackResult make_pack(const Case& c) {
   PackResult out;
   nlohmann::json imc_summary;
   if (c.get_string("packing.imc.target") != "none") {
-    const pk::ImcOptions io = imc_options(c);
-    std::string why;
-    if (!io.validate(domain, static_cast<int>(seeds.size()), &why))
-      throw InputError("packing.imc: " + why, "packing.imc.mean");
+    const pk::ImcOptions io = pack_imc_options(c);
+    check_imc_options(io, domain, static_cast<int>(seeds.size()));
     const pk::ImcResult r = pk::run_imc(domain, seeds, io);
     seeds = r.seeds;
     imc_summary = {{"target", c.get_string("packing.imc.target")},
@@ -118,7 +144,7 @@ PackResult make_pack(const Case& c) {
   pk::TessellationReport report;
   pk::Packing p = pk::tessellate(domain, seeds, tessellation, &report);
   if (!report.ok) {
-    if (report.error.rfind("min_edge", 0) == 0)
+    if (report.option == "min_edge")
       throw InputError("packing." + report.error, "packing.min_edge");
     throw SolveError("tessellation failed: " + report.error);
   }

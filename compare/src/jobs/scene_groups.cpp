@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "jobs/case_keys.hpp"
+
 namespace rampart::compare {
 
 void read_scene_groups(const Case& c, dem::SceneParticles* p,
@@ -16,15 +18,13 @@ void read_scene_groups(const Case& c, dem::SceneParticles* p,
   p->size = c.get_double("particles.size");
   p->size_max = c.get_double("particles.size_max");
   p->aspect_ratio = c.get_double("particles.aspect_ratio");
-  p->vertices = static_cast<int>(c.get_int("particles.vertices"));
+  p->vertices = int_field(c, "particles.vertices");
   p->density = c.get_double("particles.density");
   p->friction = c.get_double("particles.friction");
   packing->skin = c.get_double("packing.skin");
   dem->dt = c.get_double("dem.dt");
-  dem->velocity_iterations =
-      static_cast<int>(c.get_int("dem.velocity_iterations"));
-  dem->position_iterations =
-      static_cast<int>(c.get_int("dem.position_iterations"));
+  dem->velocity_iterations = int_field(c, "dem.velocity_iterations");
+  dem->position_iterations = int_field(c, "dem.position_iterations");
   dem->gravity = c.get_double("dem.gravity");
   dem->deposition_friction = c.get_double("dem.deposition_friction");
 }

@@ -51,6 +51,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dem/biaxial_measurements.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
@@ -106,7 +107,7 @@ struct BiaxialSceneOptions {
     double max_seconds = 0.0;   // wall-clock cap of shearing, 0 = none
   } limits;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
   packing::ShapeOptions shape_options() const;
   double shear_velocity() const;  // m/s: platen_velocity or the protocol's
 };

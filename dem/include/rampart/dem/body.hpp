@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/packing/geometry.hpp"
 
 namespace rampart::dem {
@@ -47,7 +48,7 @@ struct BoxDef {
   // (methods §3.1); false keeps it, and its island, awake.
   bool allow_sleep = true;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 // First body along a ray.

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dem/body.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/world.hpp"
@@ -47,7 +48,7 @@ struct DepositionOptions {
   int quiet_steps = 60;         // consecutive steps below settle_speed
   long max_steps = 200000;      // step limit
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 struct DepositionSummary {

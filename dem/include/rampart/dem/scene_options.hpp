@@ -1,10 +1,11 @@
 // Option groups shared by the DEM scenes (wall, biaxial). Field names
-// follow the case-file keys (design.md §5): particles.size is
-// `particles.size`, dem.dt is `dem.dt`, and so on.
+// follow the case-file keys: particles.size is `particles.size`, dem.dt is
+// `dem.dt`, and so on, so a refused field already names its key.
 #pragma once
 
 #include <string>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dem/ramps.hpp"
 #include "rampart/packing/shapes.hpp"
 
@@ -33,12 +34,12 @@ struct SceneDem {
   long deposition_max_steps = 200000;  // settle step limit
 };
 
-// Checks the shared groups; on failure `why` names the case key, its value
-// and the rule ("dem.dt = 0: must be in (0, 0.1] s").
+// Checks the shared groups; on failure `why` names the field by its case
+// key, with its value and the rule ("dem.dt = 0: must be in (0, 0.1] s").
 bool validate_scene_groups(const SceneParticles& particles,
                            const ScenePacking& packing, const SceneDem& dem,
                            const RampOptions& ramp, std::uint64_t seed,
-                           std::string* why);
+                           Invalid* why = nullptr);
 
 // The shape options of generated particles (seed = the scene seed).
 packing::ShapeOptions scene_shape_options(const SceneParticles& particles,

@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dem/ramps.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
@@ -106,7 +107,7 @@ struct WallSceneOptions {
     double max_seconds = 0.0;   // wall-clock cap of the motion, 0 = none
   } limits;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
   // The shape options of the generated particles (seed = scene seed).
   packing::ShapeOptions shape_options() const;
 };

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "rampart/base/invalid.hpp"
+
 namespace rampart::dem {
 
 // Every step the world checks its bodies; a failed check stops stepping
@@ -24,7 +26,7 @@ struct BlowUpGuardOptions {
   double energy_factor = 10.0;       // > 1; multiple of the budget allowed
   double reference_speed = 1.0;      // m/s; above any wall/platen speed
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 struct WorldOptions {
@@ -40,7 +42,7 @@ struct WorldOptions {
   bool record_contacts = true;  // contacts() on; off: always empty
   BlowUpGuardOptions guard;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 }  // namespace rampart::dem

@@ -17,6 +17,7 @@
 
 #include <string>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dlo/blocks.hpp"
 #include "rampart/dlo/scenes.hpp"
 #include "rampart/packing/packing.hpp"
@@ -37,7 +38,7 @@ struct BlockWallOptions {
   double raise = -1.0;
   double surcharge = 0.0;  // Pa, dead load on the top edges
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 struct BlockWallGeometry {
@@ -54,11 +55,14 @@ struct BlockWallGeometry {
 // the part both cells still share (the overlap of their facing edges
 // projected on the tessellation segment: the middle of it after a chamfer,
 // all of it after a skin offset); cells' edges on the domain sides become
-// wall, base and right-wall interfaces. Throws std::invalid_argument for
-// invalid options or a packing without cells.
-BlockProblem block_wall_problem(const packing::Packing& packing,
-                                const BlockWallOptions& options,
-                                BlockWallGeometry* geometry = nullptr);
+// wall, base and right-wall interfaces. False, with `why` (an options
+// field, or "packing" / "raise" for a packing that gives no wall problem:
+// no cells, no retained height, no cell against the wall), and *problem
+// untouched, when it cannot be built.
+bool block_wall_problem(const packing::Packing& packing,
+                        const BlockWallOptions& options, BlockProblem* problem,
+                        BlockWallGeometry* geometry = nullptr,
+                        Invalid* why = nullptr);
 
 // K from the load factor: 2 lambda / (gamma H^2).
 double block_wall_K(double lambda, const BlockWallGeometry& geometry);

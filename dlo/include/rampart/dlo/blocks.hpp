@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dlo/lp.hpp"
 #include "rampart/packing/geometry.hpp"
 
@@ -70,7 +71,7 @@ struct BlockProblem {
   // false: the smallest (the least force that holds the blocks up).
   bool maximise = true;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 struct BlockSolveOptions {
@@ -94,6 +95,10 @@ struct InterfaceResult {
 };
 
 struct BlockResult {
+  // kInvalidProblem / kInvalidOptions: refused before any LP was built;
+  // kInvalidModel: block_lp() built a model the backend refused (a bug).
+  LpCall call = LpCall::kSolved;
+  Invalid invalid;
   LpTermination termination = LpTermination::kNumericalFailure;
   std::string message;
   double lambda = 0.0;
@@ -104,7 +109,9 @@ struct BlockResult {
   int lp_columns = 0;
   int lp_iterations = 0;
   double seconds = 0.0;
-  bool ok() const { return termination == LpTermination::kOptimal; }
+  bool ok() const {
+    return call == LpCall::kSolved && termination == LpTermination::kOptimal;
+  }
 };
 
 // The LP of a problem (exposed for tests and benchmarks); column 0 is

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dlo/layout.hpp"
 #include "rampart/dlo/lp.hpp"
 #include "rampart/dlo/problem.hpp"
@@ -42,7 +43,7 @@ struct DloOptions {
   double time_limit = 0.0;  // s for each LP solve; 0: none
   bool verbose = false;     // one line per adaptive round on stderr
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 struct DloLine {
@@ -53,6 +54,11 @@ struct DloLine {
 };
 
 struct DloResult {
+  // kInvalidOptions / kInvalidProblem: the options or the problem were
+  // refused (`invalid` says which field), nothing was solved;
+  // kInvalidModel: the assembled LP was refused, a bug of the assembly.
+  LpCall call = LpCall::kSolved;
+  Invalid invalid;
   LpTermination termination = LpTermination::kNumericalFailure;
   std::string message;
   double block_force =

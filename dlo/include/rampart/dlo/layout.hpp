@@ -43,9 +43,9 @@ struct NodeLayout {
 // horizontal and vertical lines are dropped), or,
 // when `spacing` > 0, the commensurate lattice nearest that spacing (so
 // halving the spacing nests the old lattice in the new one). False (with
-// `why`) when the domain's vertices admit no such lattice.
+// `why`) when the problem is invalid or its vertices admit no such lattice.
 bool make_node_layout(const Problem& problem, int target_nodes, NodeLayout* out,
-                      std::string* why, double spacing = 0.0,
+                      Invalid* why = nullptr, double spacing = 0.0,
                       double grading = 1.0);
 
 struct Discontinuity {

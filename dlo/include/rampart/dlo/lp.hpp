@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
+
 namespace rampart::dlo {
 
 struct LpModel {
@@ -41,9 +43,22 @@ struct LpModel {
   int add_column(double c, const std::vector<std::pair<int, double>>& entries,
                  bool is_free = false);
   // Structural checks: sizes agree, row indices in range, numbers finite.
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
+// Whether a solve was a proper call, apart from what the model turned out
+// to be. A refused call is an error of whoever made it (a model or problem
+// that breaks its validate(), options no solver takes), never a property of
+// the LP, so it is reported here and not as an LpTermination.
+enum class LpCall {
+  kSolved,          // the solver ran: the termination is the model's status
+  kInvalidModel,    // the LpModel broke LpModel::validate()
+  kInvalidProblem,  // the problem an LP is built from broke its validate()
+  kInvalidOptions,  // the solve options broke their validate()
+};
+const char* call_name(LpCall call);
+
+// The model's status, meaningful only for LpCall::kSolved.
 enum class LpTermination {
   kOptimal,
   kInfeasible,  // no x satisfies A x = b with the sign constraints
@@ -64,6 +79,10 @@ struct LpOptions {
 };
 
 struct LpSolution {
+  LpCall call = LpCall::kSolved;
+  Invalid invalid;  // what was refused, when call != kSolved
+  // A refused call keeps kNumericalFailure (there is no answer); read
+  // `call` first.
   LpTermination termination = LpTermination::kNumericalFailure;
   std::string message;  // what the backend said, in words
   double objective = 0.0;
@@ -72,7 +91,14 @@ struct LpSolution {
   std::vector<double> z;  // reduced costs
   int iterations = 0;
   double seconds = 0.0;
+
+  bool refused() const { return call != LpCall::kSolved; }
 };
+
+// The solution of a refused call: `call`, `invalid`, and "<who>: invalid
+// model: <why>" as the message.
+LpSolution refused_solution(LpCall call, const Invalid& why,
+                            const std::string& who);
 
 // A solver keeps state between calls, so a model re-solved after columns
 // were appended (same rows, same leading columns) may warm-start.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/packing/geometry.hpp"
 
 namespace rampart::dlo {
@@ -46,7 +47,7 @@ struct Problem {
   double surcharge = 0.0;     // Pa on every free edge (dead load)
   Vec2 block_velocity{1, 0};  // prescribed velocity of the moving block
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 }  // namespace rampart::dlo

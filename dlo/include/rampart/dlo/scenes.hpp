@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dlo/problem.hpp"
 
 namespace rampart::dlo {
@@ -24,7 +25,7 @@ struct WallOptions {
   double base_friction_deg = -1;   // base interface; < 0: the soil's phi
   double surcharge = 0.0;          // Pa on the backfill surface
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 Problem wall_problem(const WallOptions& options);
@@ -39,7 +40,7 @@ struct FootingOptions {
   Soil soil{0.0, 1.0, 0.0};
   bool rough = true;  // footing-soil interface: adhesion c (rough) or 0
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 Problem footing_problem(const FootingOptions& options);

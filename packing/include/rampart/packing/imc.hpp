@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/packing/geometry.hpp"
 
 namespace rampart::packing {
@@ -31,7 +32,7 @@ struct ImcOptions {
 
   // Also checks the target against the tiling: an area target's mean must
   // be within 2 % of domain area / count, since the cells tile the domain.
-  bool validate(const Rect& domain, int count, std::string* why) const;
+  bool validate(const Rect& domain, int count, Invalid* why = nullptr) const;
 };
 
 // Histogram of `values` and the target's bin probabilities; both sum to 1.

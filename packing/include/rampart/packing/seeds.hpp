@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/packing/geometry.hpp"
 
 namespace rampart::packing {
@@ -22,7 +23,7 @@ struct SeedOptions {
   double angle_deg = 60.0;  // rotated grid: lattice rotation, deg
   double jitter = 1.0;  // grids: fraction of a block a seed may wander, [0, 1]
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 // Seeds inside `domain`. Uniform and Halton give exactly `count` points.

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/packing/packing.hpp"
 
 namespace rampart::packing {
@@ -34,7 +35,7 @@ struct ShapeOptions {
   int vertices = 12;          // dodecagon / ngon, in [3, 64]
   std::uint64_t seed = 1;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 // `count` shapes (positions at the origin; deposition places them).

@@ -30,7 +30,10 @@ struct TessellationOptions {
 
 struct TessellationReport {
   bool ok = true;
-  std::string error;     // set when !ok
+  std::string error;  // set when !ok
+  // The option the failure is due to ("min_edge"), so a caller can blame
+  // the input that set it; empty when the seeds themselves are at fault.
+  std::string option;
   int merged_seeds = 0;  // seeds dropped as coincident with an earlier one
   int moved_seeds = 0;   // seeds moved off the boundary
   int mirror_seeds = 0;  // mirror images used to close boundary cells

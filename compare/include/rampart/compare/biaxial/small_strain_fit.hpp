@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
+
 namespace rampart::compare {
 
 struct SmallStrainRun {
@@ -36,7 +38,7 @@ struct SmallStrainFitOptions {
   // to the residual vector (the least-squares optimality condition).
   double gradient_tolerance = 1e-10;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
 };
 
 // Why a fit ended; only kConverged gives usable parameters.

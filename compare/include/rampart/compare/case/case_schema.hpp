@@ -15,6 +15,8 @@
 #include <variant>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
+
 namespace rampart::compare {
 
 class Case;
@@ -74,11 +76,12 @@ std::optional<std::size_t> field_index(std::string_view key);
 // or "packing.imc".
 bool is_schema_table(std::string_view key);
 
-// nullopt if `value` satisfies the field's rule, else the message
-// "wall.friction = 1.3: must be in [0, 1]". Non-finite doubles are always
+// nullopt if `value` satisfies the field's rule, else the failure, whose
+// message() reads "wall.friction = 1.3: must be in [0, 1]" (field
+// "output.snapshots[1]" for a list element). Non-finite doubles are always
 // rejected. `value` must hold the field's type.
-std::optional<std::string> check_field(const FieldSpec& field,
-                                       const FieldValue& value);
+std::optional<Invalid> check_field(const FieldSpec& field,
+                                   const FieldValue& value);
 
 // A constraint across fields. `key` is the field the message blames.
 struct CrossFieldRule {

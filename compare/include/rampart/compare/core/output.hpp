@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
+
 namespace rampart::compare {
 
 // Process exit codes; scripts depend on these numbers, so never renumber.
@@ -42,6 +44,10 @@ class Error : public std::runtime_error {
 class InputError : public Error {
  public:
   explicit InputError(const std::string& message, std::string key = {});
+  // A refused value: the message is `where` + why.message(). A module's
+  // failure is renamed to the case key first (renamed(why, key)), so the
+  // message and the key name what the user wrote.
+  InputError(const Invalid& why, std::string key, std::string_view where = {});
   const std::string& key() const { return key_; }
 
  private:

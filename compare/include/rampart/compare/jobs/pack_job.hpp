@@ -10,7 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/packing/geometry.hpp"
+#include "rampart/packing/imc.hpp"
 #include "rampart/packing/packing.hpp"
+#include "rampart/packing/seeds.hpp"
 
 namespace rampart::compare {
 
@@ -19,6 +22,17 @@ struct PackResult {
   nlohmann::json summary;
   std::string imc_csv;  // empty without IMC
 };
+
+// The seed options of a case, checked: InputError naming the case key.
+packing::SeedOptions pack_seed_options(const Case& c);
+// The IMC options of a case (target "area" or "circularity"); they are
+// checked against the tiling by check_imc_options, once the seeds are
+// known.
+packing::ImcOptions pack_imc_options(const Case& c);
+// InputError naming the case key when `options` cannot target `seeds`
+// cells in `domain`.
+void check_imc_options(const packing::ImcOptions& options,
+                       const packing::Rect& domain, int seeds);
 
 // Builds the packing a case describes. Throws InputError (naming the case
 // key) for settings that no packing can satisfy, e.g. a skin that would
