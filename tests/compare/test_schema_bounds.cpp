@@ -292,9 +292,10 @@ TEST(SchemaBounds, EveryNumericFieldIsTiedOrExplained) {
     const std::string key(f.key);
     const bool fed = kFeeds.count(key) > 0, other = kNotOptions.count(key) > 0;
     EXPECT_TRUE(fed != other) << key << ": list it in kFeeds or kNotOptions";
-    if (fed)
-      for (const std::string& name : kFeeds.at(key))
-        EXPECT_TRUE(scene.count(name)) << key << ": no scene " << name;
+    if (!fed) continue;
+    for (const std::string& name : kFeeds.at(key)) {
+      EXPECT_TRUE(scene.count(name)) << key << ": no scene " << name;
+    }
   }
   EXPECT_EQ(find_field("compare.wall_frictions")->rule.describe(),
             find_field("wall.friction")->rule.describe());
