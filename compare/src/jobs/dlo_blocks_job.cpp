@@ -54,15 +54,14 @@ constexpr CaseKey kBlockKeys[] = {
 
 constexpr CaseKey kSolverKey[] = {{"solver", "dlo.solver"}};
 
-// A packing read from blocks.packing is the user's: what its blocks break
-// is that key's fault. The case's own packing was built here, so then it is
-// an internal error.
+// What the blocks of a packing break is the packing's fault: the file
+// blocks.packing names, or, when it names none, the case's own in-situ
+// packing (built from the packing and particles keys), as the key says.
 [[noreturn]] void throw_packing_refused(const Invalid& why,
                                         const std::string& path) {
-  if (!path.empty())
-    throw InputError(why, "blocks.packing",
-                     "blocks.packing = \"" + path + "\": ");
-  throw_refused(why, kBlockKeys, "block wall: ");
+  throw InputError(
+      why, "blocks.packing",
+      path.empty() ? "block wall: " : "blocks.packing = \"" + path + "\": ");
 }
 
 }  // namespace
