@@ -42,7 +42,7 @@ InputError override_error(const std::string& assignment) {
   return load_error("", {assignment});
 }
 
-// design.md section 5 plus the pack-scene keys: the names and defaults that
+// The case keys, pack-scene keys included: the names and defaults that
 // cases, docs and scripts rely on.
 struct Golden {
   const char* key;

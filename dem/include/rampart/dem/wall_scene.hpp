@@ -60,7 +60,7 @@ const char* wall_condition_name(WallCondition c);  // "A" | "B"
 bool parse_wall_mode(const std::string& name, WallMode* mode);
 bool parse_wall_condition(const std::string& name, WallCondition* c);
 
-// Field names follow the case-file keys (design.md §5): options.wall.travel
+// Field names follow the case-file keys: options.wall.travel
 // is `wall.travel`, options.dem.dt is `dem.dt`, and so on.
 struct WallSceneOptions {
   std::uint64_t seed = 1;  // scene.seed: shapes and deposition derive from it

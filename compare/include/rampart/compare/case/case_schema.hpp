@@ -2,7 +2,8 @@
 // rule, doc with units) plus a short list of cross-field rules. The loader,
 // the resolved-case writer, the docs and the tests all iterate this table,
 // so a field added here is parsed, validated, defaulted and written with no
-// other change. Keys and defaults follow design.md section 5.
+// other change. Keys and defaults are those of docs/user-guide.md; each
+// bound is the one the engine fed by the field can take.
 #pragma once
 
 #include <cstddef>
