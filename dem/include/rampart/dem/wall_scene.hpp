@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/dem/ramps.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
@@ -59,7 +60,7 @@ const char* wall_condition_name(WallCondition c);  // "A" | "B"
 bool parse_wall_mode(const std::string& name, WallMode* mode);
 bool parse_wall_condition(const std::string& name, WallCondition* c);
 
-// Field names follow the case keys (docs/user-guide.md): options.wall.travel
+// Field names follow the case-file keys: options.wall.travel
 // is `wall.travel`, options.dem.dt is `dem.dt`, and so on.
 struct WallSceneOptions {
   std::uint64_t seed = 1;  // scene.seed: shapes and deposition derive from it
@@ -106,7 +107,7 @@ struct WallSceneOptions {
     double max_seconds = 0.0;   // wall-clock cap of the motion, 0 = none
   } limits;
 
-  bool validate(std::string* why) const;
+  bool validate(Invalid* why = nullptr) const;
   // The shape options of the generated particles (seed = scene seed).
   packing::ShapeOptions shape_options() const;
 };

@@ -2,7 +2,8 @@
 // rule, doc with units) plus a short list of cross-field rules. The loader,
 // the resolved-case writer, the docs and the tests all iterate this table,
 // so a field added here is parsed, validated, defaulted and written with no
-// other change. docs/user-guide.md documents the keys.
+// other change. Keys and defaults are those of docs/user-guide.md; each
+// bound is the one the engine fed by the field can take.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +15,8 @@
 #include <string_view>
 #include <variant>
 #include <vector>
+
+#include "rampart/base/invalid.hpp"
 
 namespace rampart::compare {
 
@@ -74,11 +77,12 @@ std::optional<std::size_t> field_index(std::string_view key);
 // or "packing.imc".
 bool is_schema_table(std::string_view key);
 
-// nullopt if `value` satisfies the field's rule, else the message
-// "wall.friction = 1.3: must be in [0, 1]". Non-finite doubles are always
+// nullopt if `value` satisfies the field's rule, else the failure, whose
+// message() reads "wall.friction = 1.3: must be in [0, 1]" (field
+// "output.snapshots[1]" for a list element). Non-finite doubles are always
 // rejected. `value` must hold the field's type.
-std::optional<std::string> check_field(const FieldSpec& field,
-                                       const FieldValue& value);
+std::optional<Invalid> check_field(const FieldSpec& field,
+                                   const FieldValue& value);
 
 // A constraint across fields. `key` is the field the message blames.
 struct CrossFieldRule {
