@@ -48,6 +48,18 @@ std::optional<std::string> refused(const std::function<void()>& build) {
   return std::nullopt;
 }
 
+std::optional<std::string> dlo_footing_refuses(const Case& c) {
+  return refused([&] {
+    const dlo::FootingOptions f = dlo_footing_options(c);
+    (void)dlo_solver_options(c);
+    Invalid why;
+    if (!f.validate(&why))
+      throw std::runtime_error("footing options: " + why.message());
+    if (!dlo::footing_problem(f).validate(&why))
+      throw std::runtime_error("footing problem: " + why.message());
+  });
+}
+
 std::optional<std::string> dlo_wall_refuses(const Case& c) {
   return refused([&] {
     const dlo::WallOptions w = dlo_wall_options(c);
@@ -110,6 +122,13 @@ std::map<std::string, Use> uses() {
        {{{"scene.kind", S("dlo-wall")}, {"dlo.width_from", S("mechanism")}},
         dlo_wall_refuses}},
       {"dlo-blocks", {{{"scene.kind", S("dlo-blocks")}}, blocks}},
+      {"dlo-footing",
+       {{{"scene.kind", S("dlo-footing")}}, dlo_footing_refuses}},
+      // A frictional footing soil, so that probing its cohesion down to 0
+      // does not meet the no-strength rule (tested on its own below).
+      {"dlo-footing-frictional",
+       {{{"scene.kind", S("dlo-footing")}, {"footing.phi", 30.0}},
+        dlo_footing_refuses}},
       {"pack", {{{"scene.kind", S("pack")}}, pack}},
       {"pack-imc",
        {{{"scene.kind", S("pack")},
@@ -166,9 +185,9 @@ const std::map<std::string, std::vector<std::string>> kFeeds = {
     {"biaxial.servo_gain", {"biaxial"}},
     {"biaxial.servo_window", {"biaxial"}},
     {"biaxial.confinement_tolerance", {"biaxial"}},
-    {"dlo.nodes", {"dlo-wall"}},
-    {"dlo.tolerance", {"dlo-wall"}},
-    {"dlo.time_limit", {"dlo-wall"}},
+    {"dlo.nodes", {"dlo-wall", "dlo-footing"}},
+    {"dlo.tolerance", {"dlo-wall", "dlo-footing"}},
+    {"dlo.time_limit", {"dlo-wall", "dlo-footing"}},
     {"dlo.phi", {"dlo-wall", "dlo-wall-mechanism"}},
     {"dlo.cohesion", {"dlo-wall"}},
     {"dlo.gamma", {"dlo-wall"}},
@@ -182,6 +201,12 @@ const std::map<std::string, std::vector<std::string>> kFeeds = {
     {"blocks.cohesion", {"dlo-blocks"}},
     {"blocks.base_friction", {"dlo-blocks"}},
     {"blocks.surcharge", {"dlo-blocks"}},
+    {"footing.breadth", {"dlo-footing"}},
+    {"footing.depth", {"dlo-footing"}},
+    {"footing.extent", {"dlo-footing"}},
+    {"footing.cohesion", {"dlo-footing-frictional"}},
+    {"footing.phi", {"dlo-footing"}},
+    {"footing.gamma", {"dlo-footing"}},
     {"compare.phi", {"compare"}},
     {"output.interval", {"wall", "biaxial"}},
     {"output.snapshots", {"wall"}},
@@ -318,6 +343,23 @@ void expect_input_error(const std::function<void()>& build,
     EXPECT_EQ(e.key(), key) << e.what();
     EXPECT_EQ(exit_code_of(e), ExitCode::kInvalidInput);
   }
+}
+
+TEST(SchemaBounds, AFootingSoilWithoutStrengthIsInvalidInput) {
+  // phi = 0 and cohesion = 0 each pass their row; together the soil has no
+  // strength, which the footing's options refuse under footing.phi.
+  Case c;
+  c.set("scene.kind", std::string("dlo-footing"));
+  c.set("footing.cohesion", 0.0);
+  c.set("footing.phi", 0.0);
+  c.validate();
+  expect_input_error(
+      [&] {
+        const fs::path dir =
+            fs::temp_directory_path() / "rampart_footing_no_strength";
+        (void)run_dlo_footing_job(c, dir);
+      },
+      "footing.phi");
 }
 
 TEST(SchemaBounds, RulesAcrossFieldsAreInvalidInputNamingTheKey) {
