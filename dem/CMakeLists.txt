@@ -14,11 +14,14 @@ add_library(rampart_dem STATIC
   src/deposition.cpp
   src/ramps.cpp
   src/scene_options.cpp
+  src/scene_skeleton.cpp
   src/wall_measurements.cpp
   src/wall_scene.cpp
+  src/wall_scene_stages.cpp
   src/tensors.cpp
   src/biaxial_measurements.cpp
   src/biaxial_scene.cpp
+  src/biaxial_scene_stages.cpp
 )
 target_include_directories(rampart_dem PUBLIC include PRIVATE src)
 target_include_directories(rampart_dem SYSTEM PRIVATE ${BOX2D_INCLUDE_DIR})

@@ -1,8 +1,13 @@
+// The biaxial test's measurement rules (strains, the mobilised friction,
+// the summary of the rows) and the scene's measurements of its current
+// state (BiaxialScene::measure).
 #include "rampart/dem/biaxial_measurements.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "rampart/dem/biaxial_scene.hpp"
 
 namespace rampart::dem {
 namespace {
@@ -87,6 +92,92 @@ void summarise_biaxial_rows(const std::vector<BiaxialRow>& rows,
         2.0 * (last.strain.deviatoric - first.strain.deviatoric);
     if (dgamma > 0) s->G0 = (last.t - first.t) / dgamma;
   }
+}
+
+// --- the scene's measurements of its current state -------------------------
+BiaxialRow BiaxialScene::measure() const {
+  const World& w = *world_;
+  BiaxialRow row;
+  row.height = height();
+  row.width = last_membrane_.width;
+  row.strain =
+      biaxial_strains(H0_ > 0 ? H0_ : row.height, W0_ > 0 ? W0_ : row.width,
+                      row.height, row.width);
+  row.sigma1 = vertical_stress(row.width);
+  row.sigma1_bottom = bottom_stress(row.width);
+  row.sigma3 =
+      row.height > 0
+          ? 0.5 * (last_membrane_.force_left + last_membrane_.force_right) /
+                row.height
+          : 0.0;
+  row.sigma3_target = options_.biaxial.confining_pressure;
+  complete_stress_measures(&row);
+  row.void_ratio =
+      solid_area_ > 0 ? row.height * row.width / solid_area_ - 1.0 : 0.0;
+  row.membrane_hits =
+      last_membrane_.rays > 0
+          ? 0.5 * (last_membrane_.hits_left + last_membrane_.hits_right) /
+                last_membrane_.rays
+          : 0.0;
+
+  // Contacts: coordination and fabric over particle pairs; the mean
+  // particle stress (Love-Weber, branch vectors from each particle's
+  // centre of mass to the contact point) over every particle contact.
+  const ContactRecorder& rec = w.contacts();
+  const std::vector<BodyId> bodies = w.particle_bodies();
+  std::vector<Vec2> normals;
+  Tensor2 moment;  // sum of l (x) f over particle contacts
+  auto add_moment = [&](BodyId body, Vec2 point, Vec2 force) {
+    const Vec2 l = point - w.centre_of_mass(body);
+    moment.xx += l.x * force.x;
+    moment.xy += l.x * force.y;
+    moment.yx += l.y * force.x;
+    moment.yy += l.y * force.y;
+  };
+  for (const PairContact& c : rec.pairs()) {
+    if (!(c.normal_force > 0.0)) continue;
+    const bool pa = w.kind(c.a) == BodyKind::kParticle;
+    const bool pb = w.kind(c.b) == BodyKind::kParticle;
+    if (pa && pb) normals.push_back(c.normal);
+    Vec2 point;
+    for (int k = 0; k < c.point_count; ++k)
+      point = point + rec.points()[static_cast<std::size_t>(c.point_begin + k)];
+    if (c.point_count > 0) point = (1.0 / c.point_count) * point;
+    if (pa) add_moment(c.a, point, c.force_on_a);
+    if (pb) add_moment(c.b, point, -1.0 * c.force_on_a);
+  }
+  row.coordination = bodies.empty()
+                         ? 0.0
+                         : 2.0 * static_cast<double>(normals.size()) /
+                               static_cast<double>(bodies.size());
+  row.fabric = principal(fabric_tensor(normals));
+  if (solid_area_ > 0) {
+    // Compression-positive: a contact force pushes a particle away from
+    // the contact point, so l (x) f is negative in compression.
+    const double k = -1.0 / solid_area_;
+    row.particle_stress =
+        principal({k * moment.xx, k * moment.xy, k * moment.yx, k * moment.yy});
+  }
+  double ke = 0.0;
+  for (BodyId id : bodies) {
+    const Vec2 v = w.velocity(id);
+    const double om = w.angular_velocity(id);
+    ke += 0.5 * w.mass(id) * dot(v, v) + 0.5 * w.inertia(id) * om * om;
+  }
+  row.kinetic_energy = ke;
+  return row;
+}
+
+void BiaxialScene::complete_stress_measures(BiaxialRow* row) const {
+  BiaxialRow& r = *row;
+  r.s = 0.5 * (r.sigma1 + r.sigma3);
+  r.t = 0.5 * (r.sigma1 - r.sigma3);
+  r.q = r.sigma1 - r.sigma3;
+  r.phi_mob_deg = mobilised_friction_deg(r.sigma1, r.sigma3);
+  r.q_over_p = r.s > 0 ? r.q / r.s : 0.0;
+  const double rate = r.height > 0 ? options_.shear_velocity() / r.height : 0.0;
+  r.inertial_number =
+      r.s > 0 ? rate * d_ / std::sqrt(r.s / options_.particles.density) : 0.0;
 }
 
 }  // namespace rampart::dem

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace rampart::dem {
 namespace {
@@ -89,6 +90,20 @@ bool validate_scene_groups(const SceneParticles& particles,
     return false;
   }
   return true;
+}
+
+SceneBackfill SceneBackfill::deposited(packing::ParticleList particles) {
+  SceneBackfill b;
+  b.particles = std::move(particles);
+  return b;
+}
+
+SceneBackfill SceneBackfill::placed(const packing::Packing& packing) {
+  SceneBackfill b;
+  b.particles = packing::particles_from_cells(packing);
+  b.in_situ = true;
+  b.domain = packing.domain;
+  return b;
 }
 
 }  // namespace rampart::dem

@@ -1,3 +1,6 @@
+// The wall's measurement rules (K, the stop-when-settled rule, the summary
+// of the rows) and the scene's measurements of its current state
+// (WallScene::measure, the wall force, snapshots).
 #include "rampart/dem/wall_measurements.hpp"
 
 #include <algorithm>
@@ -7,7 +10,8 @@
 
 #include "rampart/dem/wall_scene.hpp"
 #include "rampart/packing/descriptors.hpp"
-#include "wall_scene_internal.hpp"
+#include "scene_skeleton.hpp"
+#include "wall_constants.hpp"
 
 namespace rampart::dem {
 

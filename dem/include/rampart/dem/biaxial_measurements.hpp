@@ -66,6 +66,7 @@ struct BiaxialSummary {
   double coordination_crit = 0;
   double G0 = 0;  // Pa; small-strain protocol: secant G at the last row
   double volumetric_strain_final = 0;
+  double particle_size = 0;  // m; d, the mean particle size
   int particles = 0;
   long steps = 0;  // all World steps of the run
   long confinement_steps = 0;

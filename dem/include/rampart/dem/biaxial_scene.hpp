@@ -3,23 +3,8 @@
 // ray-cast membranes, confined to a target stress and then sheared at a
 // constant platen velocity.
 //
-// Stages (BiaxialScene::run):
-//   build     -> particle shapes (or the given backfill); container width
-//                Wc = biaxial.width_particles x d, sample height 2 Wc
-//   deposit   -> particles fall at the deposition friction into a box of
-//                width Wc with frictionless side walls (in-situ packings
-//                are placed directly instead)
-//   trim      -> particles whose centre lies above 2 Wc are removed
-//   ramp      -> friction to particles.friction, then gravity to zero
-//   confine   -> the side walls are replaced by the membranes and a top
-//                platen is laid on the sample; the servo drives the platen
-//                until the vertical stress holds within
-//                biaxial.confinement_tolerance for confinement_hold steps
-//   shear     -> the platen moves down at the protocol's velocity until
-//                the axial strain limit (strength) or the deviatoric
-//                strain limit (small strain); a row every output.interval
-//                of axial strain
-//   summarise -> phi_peak, phi_crit (biaxial_measurements.hpp), G0
+// Stages (BiaxialScene::run; what each does: biaxial_scene_stages.cpp):
+// build -> deposit -> trim -> ramp -> confine -> shear -> summarise.
 //
 // Membrane (eq 5.1): n = round(rays_per_particle x H0 / d) horizontal rays
 // from each side, evenly spaced between the platens and re-spaced as the
@@ -101,26 +86,19 @@ struct BiaxialSceneOptions {
     double interval = 0.001;
   } output;
 
-  struct Limits {
-    long max_steps = 10000000;  // cap on shearing steps; kStepLimit beyond
-    double max_seconds = 0.0;   // wall-clock cap of shearing, 0 = none
-  } limits;
+  // Caps on shearing (scene_options.hpp).
+  using Limits = SceneLimits;
+  Limits limits;
 
   bool validate(std::string* why) const;
   packing::ShapeOptions shape_options() const;
   double shear_velocity() const;  // m/s: platen_velocity or the protocol's
 };
 
-// A backfill given instead of generated shapes; as for the wall scene its
-// size d is the mean equivalent diameter. Deposited: dropped like
-// generated shapes (make biaxial_deposit_count of them). In situ: placed
-// where they are, the domain's lower-left corner moved to (0, 0): Wc = the
-// domain width, and the sample is the domain (no deposition, no trim).
-struct BiaxialBackfill {
-  packing::ParticleList particles;
-  bool in_situ = false;
-  packing::Rect domain;  // in situ only
-};
+// A backfill given instead of generated shapes (scene_options.hpp).
+// Deposited: make biaxial_deposit_count of them. In situ: Wc = the domain
+// width, and the sample is the domain.
+using BiaxialBackfill = SceneBackfill;
 
 // Particles of mean size d and mean area to deposit for the sample (height
 // 2 Wc plus 1.5 d, solid fraction 0.8, +5 %), and the in-situ domain
@@ -192,6 +170,7 @@ class BiaxialScene {
   double vertical_stress(double width) const;  // Pa, from the top platen
   double bottom_stress(double width) const;    // Pa, from the base
   RunStatus fail(Termination kind, std::string message);
+  bool in_situ() const;  // an in-situ backfill: placed, not deposited
   // s, t, q, phi_mob, q/p and I from the row's sigma1 and sigma3.
   void complete_stress_measures(BiaxialRow* row) const;
 

@@ -1,11 +1,12 @@
 // Option groups shared by the DEM scenes (wall, biaxial). Field names
-// follow the case-file keys (design.md §5): particles.size is
-// `particles.size`, dem.dt is `dem.dt`, and so on.
+// follow the case-file keys: particles.size is `particles.size`, dem.dt
+// is `dem.dt`, and so on.
 #pragma once
 
 #include <string>
 
 #include "rampart/dem/ramps.hpp"
+#include "rampart/packing/packing.hpp"
 #include "rampart/packing/shapes.hpp"
 
 namespace rampart::dem {
@@ -31,6 +32,29 @@ struct SceneDem {
   double gravity = 0.1;                // m/s2 during deposition, > 0
   double deposition_friction = 0.1;    // [0, 2]
   long deposition_max_steps = 200000;  // settle step limit
+};
+
+// The caps on a scene's motion (the wall's travel, the biaxial's
+// shearing); a run that reaches one ends with kStepLimit.
+struct SceneLimits {
+  long max_steps = 10000000;  // cap on the motion's steps
+  double max_seconds = 0.0;   // wall-clock cap of the motion, 0 = none
+};
+
+// A backfill given instead of generated shapes. Its particle size d is
+// the mean equivalent diameter sqrt(4 A / pi), the size of a Voronoi
+// cell. Deposited: the particles are dropped like generated shapes (e.g.
+// Voronoi particles). In situ: they are placed where they are (a packing
+// of skin-shrunk cells), the domain's lower-left corner moved to (0, 0);
+// no deposition, no trim. Each scene says what its domain stands for
+// (wall_scene.hpp, biaxial_scene.hpp).
+struct SceneBackfill {
+  packing::ParticleList particles;
+  bool in_situ = false;
+  packing::Rect domain;  // in situ only
+
+  static SceneBackfill deposited(packing::ParticleList particles);
+  static SceneBackfill placed(const packing::Packing& packing);
 };
 
 // Checks the shared groups; on failure `why` names the case key, its value

@@ -86,8 +86,9 @@ struct WallSummary {
                                     // the travel stops short of it
   double d_final = 0.0;             // m
   double d_over_h_final = 0.0;
-  double H0 = 0.0;  // m; local height at d = 0
-  double W = 0.0;   // m; backfill width
+  double H0 = 0.0;             // m; local height at d = 0
+  double W = 0.0;              // m; backfill width
+  double particle_size = 0.0;  // m; d, the mean particle size
   int particles = 0;
   long steps = 0;            // all solver steps of the run
   long motion_steps = 0;     // steps with the wall moving

@@ -2,25 +2,8 @@
 // left of a granular backfill, translated horizontally into it (passive)
 // or away from it (active), with P, T, H, e and K measured as it moves.
 //
-// Stages (WallScene::run, each also callable in turn):
-//   build      -> particle shapes (or the given backfill), geometry
-//   deposit    -> container (base, frictionless side walls) and the
-//                 particles falling at the deposition friction; in-situ
-//                 packings are placed directly instead (no deposition)
-//   trim       -> remove particles above (highest top - 1.5 d) (deposited
-//                 backfills only); then the left container wall is replaced
-//                 by the retaining wall (condition A: heavy dynamic wall +
-//                 kinematic pusher; B: kinematic wall above a static edge),
-//                 the right wall gets the particle friction
-//   ramp       -> particle friction from the deposition value to the testing
-//                 value in `ramp.changes` changes, `ramp.steps_between`
-//                 steps apart (in-situ: the same number of steps at the
-//                 testing friction, to settle under gravity)
-//   wall friction -> the wall's local friction tan delta_w
-//   move wall  -> the wall at +-wall.velocity until it has travelled
-//                 wall.travel x W; a row every output.interval of d/H and
-//                 snapshots at output.snapshots
-//   summarise  -> K_peak, K_critical, delta, timing (wall_measurements.hpp)
+// Stages (WallScene::run; what each does: wall_scene_stages.cpp):
+// build -> deposit -> trim -> ramp friction -> move wall -> summarise.
 //
 // Geometry: base top at y = 0, right wall face at x = W, wall face at
 // x = 0 at the start. H = wall.height_particles x d is the retained height
@@ -59,8 +42,8 @@ const char* wall_condition_name(WallCondition c);  // "A" | "B"
 bool parse_wall_mode(const std::string& name, WallMode* mode);
 bool parse_wall_condition(const std::string& name, WallCondition* c);
 
-// Field names follow the case-file keys (design.md §5): options.wall.travel
-// is `wall.travel`, options.dem.dt is `dem.dt`, and so on.
+// Field names follow the case-file keys: options.wall.travel is
+// `wall.travel`, options.dem.dt is `dem.dt`, and so on.
 struct WallSceneOptions {
   std::uint64_t seed = 1;  // scene.seed: shapes and deposition derive from it
 
@@ -101,33 +84,21 @@ struct WallSceneOptions {
     double void_ratio_cell = 2.0;  // particle sizes; snapshot grid cells
   } output;
 
-  struct Limits {
-    long max_steps = 10000000;  // cap on motion steps; kStepLimit beyond
-    double max_seconds = 0.0;   // wall-clock cap of the motion, 0 = none
-  } limits;
+  // Caps on the wall's motion (scene_options.hpp).
+  using Limits = SceneLimits;
+  Limits limits;
 
   bool validate(std::string* why) const;
   // The shape options of the generated particles (seed = scene seed).
   packing::ShapeOptions shape_options() const;
 };
 
-// A backfill given instead of generated shapes. Its particle size d is
-// the mean equivalent diameter sqrt(4 A / pi) (methods §1: the size of a
-// Voronoi cell). Deposited: the particle shapes are dropped like
-// generated ones (e.g. Voronoi particles); make as many as
-// wall_deposit_count asks for. In situ: the particles are placed where
-// they are (a packing of skin-shrunk cells), the domain's lower-left
-// corner moved to (0, 0), so W = domain width; the retained height is the
-// domain height (A) or the domain height minus 5 d (B); wall_in_situ_domain
-// gives the domain the options describe. No deposition, no trim.
-struct WallBackfill {
-  packing::ParticleList particles;
-  bool in_situ = false;
-  packing::Rect domain;  // in situ only
-
-  static WallBackfill deposited(packing::ParticleList particles);
-  static WallBackfill placed(const packing::Packing& packing);
-};
+// A backfill given instead of generated shapes (scene_options.hpp).
+// Deposited: make as many as wall_deposit_count asks for. In situ: W =
+// the domain width; the retained height is the domain height (A) or the
+// domain height minus 5 d (B); wall_in_situ_domain gives the domain the
+// options describe.
+using WallBackfill = SceneBackfill;
 
 // The number of particles of mean size d (m) and mean area (m2) the
 // scene deposits: the fill (wall base in B, retained height and the trim
@@ -169,7 +140,6 @@ class WallScene {
   RunStatus deposit();
   RunStatus trim();
   RunStatus ramp_friction();
-  RunStatus set_wall_friction();
   RunStatus move_wall();
   void summarise();
 
@@ -193,11 +163,11 @@ class WallScene {
   packing::ParticleList particles_;  // shapes, indexed by packing id order
   std::vector<int> shape_index_;     // packing id -> index in particles_
   WallResult result_;
-  double d_ = 1.0, H_target_ = 0.0, W_ = 0.0, y_ref_ = 0.0, top_ = 0.0;
+  double d_ = 1.0, W_ = 0.0, y_ref_ = 0.0, top_ = 0.0;
   double wall_half_width_ = 0.5, face0_ = 0.0, H0_ = 0.0;
   BodyId base_ = kNoBody, right_ = kNoBody, left_ = kNoBody;
   BodyId wall_ = kNoBody, pusher_ = kNoBody, edge_ = kNoBody;
-  long setup_steps_ = 0, motion_steps_ = 0;
+  long motion_steps_ = 0;
   double settled_at_ = 0.0;  // d/H where the settle rule stopped the wall
   double seconds_ = 0.0;
   std::vector<Vec2> start_position_;  // per packing index, at motion start
@@ -211,6 +181,7 @@ class WallScene {
   // The particles (current poses) whose bounding circles reach `region`.
   packing::ParticleList current_particles(const packing::Rect& region) const;
   int contact_code(BodyId body) const;
+  bool in_situ() const;  // an in-situ backfill: placed, not deposited
   RunStatus add_retaining_wall();
   RunStatus fail(Termination kind, std::string message);
 };

@@ -1,10 +1,7 @@
-// Constants and helpers shared by the wall scene's stages
-// (wall_scene.cpp) and its measurements (wall_measurements.cpp).
+// Constants of the wall scene, shared by its options (wall_scene.cpp), its
+// stages (wall_scene_stages.cpp) and its measurements
+// (wall_measurements.cpp).
 #pragma once
-
-#include <algorithm>
-
-#include "rampart/packing/packing.hpp"
 
 namespace rampart::dem::wall_detail {
 
@@ -15,25 +12,13 @@ inline constexpr double kWallMassRatio = 1000.0;
 // Condition A: gap between the wall bottom and the base (m), above the
 // skin sum so the heavy wall never rubs on the base.
 inline constexpr double kWallClearance = 0.005;
-// Solid fraction assumed for the particle count of the deposition.
-inline constexpr double kSolidFraction = 0.8;
-inline constexpr double kCountMargin = 1.05;
 // Zone next to the wall (particle sizes) and its rays (methods §3.5).
 inline constexpr double kZoneSizes = 4.0;
 inline constexpr int kZoneRays = 15;
 inline constexpr double kGlobalRaysPerSize = 3.0;
-inline constexpr double kTrimSizes = 1.5;
 inline constexpr double kWallBaseSizes = 5.0;  // condition B
 // A contact point this close to the wall face (m) is on the face: Box2D
 // keeps touching shapes within the skins plus its 5 mm linear slop.
 inline constexpr double kFaceTolerance = 0.02;
-
-inline double bounding_radius(const packing::ParticleShape& shape) {
-  if (shape.kind == packing::ShapeKind::kDisc) return shape.radius;
-  double r = 0.0;
-  for (const packing::Vec2& v : shape.polygon.vertices())
-    r = std::max(r, length(v));
-  return r;
-}
 
 }  // namespace rampart::dem::wall_detail
