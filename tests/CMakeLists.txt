@@ -75,6 +75,9 @@ rampart_test(test_dem dem
   dem/test_wall_settle.cpp
   dem/test_biaxial.cpp
 )
+# Deposition, ramps and the polygon pieces are private to dem; the tests
+# drive them directly.
+target_include_directories(test_dem PRIVATE ${CMAKE_SOURCE_DIR}/dem/src)
 
 # Every model at the edges of its inputs (quick versions; the long ones
 # are bench/extremes_long.sh).

@@ -28,7 +28,7 @@
 #include <utility>
 
 #include "rampart/dem/biaxial_scene.hpp"
-#include "rampart/dem/ramps.hpp"
+#include "ramps.hpp"
 #include "scene_skeleton.hpp"
 
 namespace rampart::dem {

@@ -1,4 +1,4 @@
-#include "rampart/dem/deposition.hpp"
+#include "deposition.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "rampart/dem/polygon_pieces.hpp"
+#include "polygon_pieces.hpp"
 
 namespace rampart::dem {
 namespace {

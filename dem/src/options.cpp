@@ -2,8 +2,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "deposition.hpp"
 #include "rampart/dem/body.hpp"
-#include "rampart/dem/deposition.hpp"
 #include "rampart/dem/world_options.hpp"
 
 namespace rampart::dem {

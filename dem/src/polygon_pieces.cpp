@@ -1,4 +1,4 @@
-#include "rampart/dem/polygon_pieces.hpp"
+#include "polygon_pieces.hpp"
 
 #include <box2d/box2d.h>
 

@@ -1,4 +1,4 @@
-#include "rampart/dem/ramps.hpp"
+#include "ramps.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -16,7 +16,7 @@
 #include <optional>
 #include <string>
 
-#include "rampart/dem/deposition.hpp"
+#include "deposition.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
 #include "rampart/dem/world.hpp"

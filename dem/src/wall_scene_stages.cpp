@@ -31,8 +31,8 @@
 #include <string>
 #include <utility>
 
-#include "rampart/dem/ramps.hpp"
 #include "rampart/dem/wall_scene.hpp"
+#include "ramps.hpp"
 #include "scene_skeleton.hpp"
 #include "wall_constants.hpp"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rampart/dem/polygon_pieces.hpp"
+#include "polygon_pieces.hpp"
 #include "world_impl.hpp"
 
 namespace rampart::dem {

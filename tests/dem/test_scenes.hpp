@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "rampart/dem/deposition.hpp"
-#include "rampart/dem/polygon_pieces.hpp"
-#include "rampart/dem/ramps.hpp"
+#include "deposition.hpp"
+#include "polygon_pieces.hpp"
 #include "rampart/dem/world.hpp"
 #include "rampart/packing/seeds.hpp"
 #include "rampart/packing/shapes.hpp"
 #include "rampart/packing/skin.hpp"
 #include "rampart/packing/voronoi.hpp"
+#include "ramps.hpp"
 
 namespace rampart::dem::test {
 

@@ -3,9 +3,9 @@
 // is `dem.dt`, and so on.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
-#include "rampart/dem/ramps.hpp"
 #include "rampart/packing/packing.hpp"
 #include "rampart/packing/shapes.hpp"
 
@@ -23,6 +23,14 @@ struct SceneParticles {
 
 struct ScenePacking {
   double skin = 0.001;  // m; contact skin (polygon radius), [0, 0.05]
+};
+
+// Gradual changes to a settled assembly (the friction ramp, the biaxial's
+// gravity ramp; ramps.hpp): `changes` increments, `steps_between` solver
+// steps after each.
+struct RampOptions {
+  int changes = 10;         // number of increments, >= 1
+  long steps_between = 30;  // solver steps after each increment, >= 0
 };
 
 struct SceneDem {

@@ -25,7 +25,6 @@
 #include <string>
 #include <vector>
 
-#include "rampart/dem/ramps.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
 #include "rampart/dem/wall_measurements.hpp"

@@ -1,17 +1,14 @@
 // Gradual changes to a settled assembly (methods §3.3): friction from the
 // deposition value to the testing value, gravity to zero, in steps with
-// solver steps in between so the sample is not disturbed.
+// solver steps in between so the sample is not disturbed. The steps are
+// RampOptions (scene_options.hpp).
 #pragma once
 
 #include "rampart/dem/run_status.hpp"
+#include "rampart/dem/scene_options.hpp"
 #include "rampart/dem/world.hpp"
 
 namespace rampart::dem {
-
-struct RampOptions {
-  int changes = 10;         // number of increments, >= 1
-  long steps_between = 30;  // solver steps after each increment, >= 0
-};
 
 // Sets the particle friction to from + (to - from) k / changes for
 // k = 1..changes, running steps_between steps after each. Wakes all bodies
