@@ -22,9 +22,11 @@ add_library(rampart_dem STATIC
   src/biaxial_measurements.cpp
   src/biaxial_scene.cpp
   src/biaxial_scene_stages.cpp
+  src/results_json.cpp
 )
 target_include_directories(rampart_dem PUBLIC include PRIVATE src)
 target_include_directories(rampart_dem SYSTEM PRIVATE ${BOX2D_INCLUDE_DIR})
+# nlohmann_json is public: the results' to_json are declared beside them.
 target_link_libraries(rampart_dem
-  PUBLIC rampart_packing
+  PUBLIC rampart_packing nlohmann_json::nlohmann_json
   PRIVATE ${BOX2D_LIBRARY})

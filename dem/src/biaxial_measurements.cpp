@@ -50,6 +50,11 @@ double mobilised_friction_deg(double sigma1, double sigma3) {
 
 void summarise_biaxial_rows(const std::vector<BiaxialRow>& rows,
                             bool small_strain, BiaxialSummary* s) {
+  s->small_strain = small_strain;
+  s->inertial_number_max = 0.0;
+  for (const BiaxialRow& r : rows)
+    s->inertial_number_max =
+        std::max(s->inertial_number_max, r.inertial_number);
   if (rows.empty()) return;
   const BiaxialRow& first = rows.front();
   const BiaxialRow& last = rows.back();

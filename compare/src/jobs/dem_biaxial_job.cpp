@@ -124,39 +124,13 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
 
   CsvWriter series(kSeriesColumns);
   for (const dem::BiaxialRow& row : r.rows) series.add_row(series_row(row));
-  const dem::BiaxialSummary& s = r.summary;
-  const bool small = o.biaxial.protocol == dem::BiaxialProtocol::kSmallStrain;
-  double max_inertial = 0.0;
-  for (const dem::BiaxialRow& row : r.rows)
-    max_inertial = std::max(max_inertial, row.inertial_number);
-  nlohmann::json summary = {
-      {"scene", "biaxial"},
-      {"protocol", dem::biaxial_protocol_name(o.biaxial.protocol)},
-      {"phi_peak_deg", s.phi_peak_deg},
-      {"axial_strain_at_peak", s.axial_strain_at_peak},
-      {"phi_crit_deg", s.phi_crit_deg},
-      {"critical_state_reached", s.critical_state},
-      {"crit_window_phi_change_deg", s.crit_phi_change_deg},
-      {"crit_window_volumetric_change", s.crit_volumetric_change},
-      {"void_ratio_initial", s.void_ratio_initial},
-      {"coordination_initial", s.coordination_initial},
-      {"coordination_crit", s.coordination_crit},
-      {"volumetric_strain_final", s.volumetric_strain_final},
-      {"G0", small ? nlohmann::json(s.G0) : nlohmann::json()},
-      {"inertial_number_max", max_inertial},
-      {"particle_size", scene.particle_size()},
-      {"particles", s.particles},
-      {"steps", s.steps},
-      {"confinement_steps", s.confinement_steps},
-      {"confinement_error", s.confinement_error},
-      {"shear_steps", s.shear_steps},
-      {"seconds", s.seconds},
-      {"ms_per_step", s.ms_per_step},
-      {"state_hash", std::to_string(r.final_hash)},
-      {"termination", dem::termination_name(r.status.kind)},
-      {"backfill", backfill_summary},
-      {"rampart_version", kVersion},
-      {"case", c.to_json()}};
+  // The scene's result, and what the case layer knows of the run.
+  nlohmann::json summary = r;
+  summary["scene"] = "biaxial";
+  summary["protocol"] = dem::biaxial_protocol_name(o.biaxial.protocol);
+  summary["backfill"] = backfill_summary;
+  summary["rampart_version"] = kVersion;
+  summary["case"] = c.to_json();
   prepare_output_dir(dir);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");

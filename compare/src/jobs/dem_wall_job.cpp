@@ -60,51 +60,6 @@ std::vector<double> series_row(const dem::WallRow& r) {
           r.K_mean};
 }
 
-nlohmann::json snapshots_json(const std::vector<dem::WallSnapshot>& snapshots) {
-  nlohmann::json all = nlohmann::json::array();
-  for (const dem::WallSnapshot& s : snapshots) {
-    nlohmann::json particles = nlohmann::json::array(),
-                   contacts = nlohmann::json::array();
-    for (const dem::SnapshotParticle& p : s.particles)
-      particles.push_back(
-          {{"id", p.id},
-           {"position", {p.position.x, p.position.y}},
-           {"angle", p.angle},
-           {"rotation", p.rotation},
-           {"displacement", {p.displacement.x, p.displacement.y}},
-           {"velocity", {p.velocity.x, p.velocity.y}}});
-    for (const dem::SnapshotContact& k : s.contacts)
-      contacts.push_back({{"a", k.a},
-                          {"b", k.b},
-                          {"normal", {k.normal.x, k.normal.y}},
-                          {"normal_force", k.normal_force},
-                          {"tangent_force", k.tangent_force},
-                          {"point", {k.point.x, k.point.y}}});
-    nlohmann::json e = nlohmann::json::array();
-    for (double v : s.void_ratio.e)
-      e.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
-    all.push_back({{"d_over_H", s.d_over_h_target},
-                   {"d_over_H_actual", s.row.d_over_h},
-                   {"K", s.row.K},
-                   {"particles", particles},
-                   {"contacts", contacts},
-                   {"void_ratio_grid",
-                    {{"x0", s.void_ratio.x0},
-                     {"x1", s.void_ratio.x1},
-                     {"cell", s.void_ratio.cell},
-                     {"nx", s.void_ratio.nx},
-                     {"ny", s.void_ratio.ny},
-                     {"e", e}}}});
-  }
-  return {
-      {"format", "rampart.wall-snapshots"}, {"version", 2}, {"snapshots", all}};
-}
-
-// NaN is not JSON: a value that could not be measured is null.
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
 }  // namespace
 
 double wall_width_ratio(const Case& c) {
@@ -123,23 +78,6 @@ double wall_width_ratio(const Case& c) {
          c.get_double("wall.width_margin") /
              static_cast<double>(c.get_int("wall.height_particles"));
 }
-
-namespace {
-// How the run ended its travel, with the criterion when a rule did.
-nlohmann::json stop_json(const dem::WallSceneOptions& o,
-                         const dem::WallSummary& s) {
-  nlohmann::json j = {{"rule", o.stop.when_settled ? "settled" : "travel"}};
-  if (!o.stop.when_settled) return j;
-  j["window_d_over_H"] = o.stop.window;
-  j["tolerance"] = o.stop.tolerance;
-  j["criterion"] =
-      "three consecutive windows after the peak, mean K within the "
-      "tolerance of their mean";
-  j["settled"] = s.settled;
-  j["d_over_H_stopped"] = s.d_over_h_final;
-  return j;
-}
-}  // namespace
 
 dem::WallSceneOptions dem_wall_options(const Case& c) {
   dem::WallSceneOptions o;
@@ -200,38 +138,21 @@ nlohmann::json run_dem_wall_job(const Case& c,
                  r.summary.inertial_number);
   CsvWriter series(kSeriesColumns);
   for (const dem::WallRow& row : r.rows) series.add_row(series_row(row));
-  const dem::WallSummary& s = r.summary;
-  nlohmann::json summary = {
-      {"scene", "wall"},
-      {"mode", dem::wall_mode_name(o.wall.mode)},
-      {"condition", dem::wall_condition_name(o.wall.condition)},
-      {"K_peak", s.K_peak},
-      {"d_over_H_at_peak", s.d_over_h_at_peak},
-      {"K_critical", s.K_critical},
-      {"K_at_0.5pct", number_or_null(s.K_at_half_percent)},
-      {"delta_mobilised_critical", s.delta_critical_deg},
-      {"particle_size", scene.particle_size()},
-      {"width_ratio", o.wall.width_ratio},
-      {"H0", s.H0},
-      {"W", s.W},
-      {"d_over_H_final", s.d_over_h_final},
-      {"particles", s.particles},
-      {"steps", s.steps},
-      {"motion_steps", s.motion_steps},
-      {"seconds", s.seconds},
-      {"ms_per_step", s.ms_per_step},
-      {"inertial_number", s.inertial_number},
-      {"quasi_static", s.quasi_static},
-      {"stop", stop_json(o, s)},
-      {"state_hash", std::to_string(r.final_hash)},
-      {"termination", dem::termination_name(r.status.kind)},
-      {"backfill", backfill_summary},
-      {"rampart_version", kVersion},
-      {"case", c.to_json()}};
+  // The scene's result, and what the case layer knows of the run.
+  nlohmann::json summary = r;
+  summary["scene"] = "wall";
+  summary["mode"] = dem::wall_mode_name(o.wall.mode);
+  summary["condition"] = dem::wall_condition_name(o.wall.condition);
+  summary["width_ratio"] = o.wall.width_ratio;
+  summary["stop"] = dem::stop_json(o.stop, r.summary);
+  summary["backfill"] = backfill_summary;
+  summary["rampart_version"] = kVersion;
+  summary["case"] = c.to_json();
   prepare_output_dir(dir);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");
-  write_json_atomic(dir / "snapshots.json", snapshots_json(r.snapshots));
+  write_json_atomic(dir / "snapshots.json",
+                    dem::wall_snapshots_json(r.snapshots));
   write_json_atomic(dir / "summary.json", summary);
   return summary;
 }

@@ -13,6 +13,7 @@
 // dt = G d(et), which is 4 G for such a sample; see docs.)
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "rampart/dem/tensors.hpp"
@@ -65,8 +66,10 @@ struct BiaxialSummary {
   double coordination_initial = 0;
   double coordination_crit = 0;
   double G0 = 0;  // Pa; small-strain protocol: secant G at the last row
+  bool small_strain = false;  // the protocol that measures G0
   double volumetric_strain_final = 0;
-  double particle_size = 0;  // m; d, the mean particle size
+  double inertial_number_max = 0;  // largest I over the rows
+  double particle_size = 0;        // m; d, the mean particle size
   int particles = 0;
   long steps = 0;  // all World steps of the run
   long confinement_steps = 0;
@@ -80,5 +83,14 @@ struct BiaxialSummary {
 // confined state). `small_strain` sets G0 from the first and last rows.
 void summarise_biaxial_rows(const std::vector<BiaxialRow>& rows,
                             bool small_strain, BiaxialSummary* summary);
+
+// The summary's part of summary.json: phi_peak_deg, axial_strain_at_peak,
+// phi_crit_deg, critical_state_reached, crit_window_phi_change_deg,
+// crit_window_volumetric_change, void_ratio_initial,
+// coordination_initial, coordination_crit, volumetric_strain_final, G0
+// (null unless small strain), inertial_number_max, particle_size,
+// particles, steps, confinement_steps, confinement_error, shear_steps,
+// seconds, ms_per_step.
+void to_json(nlohmann::json& j, const BiaxialSummary& s);
 
 }  // namespace rampart::dem

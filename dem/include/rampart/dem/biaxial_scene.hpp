@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -113,6 +114,10 @@ struct BiaxialResult {
   BiaxialSummary summary;
   std::uint64_t final_hash = 0;
 };
+
+// A result's part of summary.json: the summary's fields, state_hash (a
+// decimal string) and termination. The rows are series.csv.
+void to_json(nlohmann::json& j, const BiaxialResult& r);
 
 class BiaxialScene {
  public:

@@ -37,6 +37,7 @@
 //    wall height (eq 5.2 applied to the wall).
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "rampart/dem/body.hpp"
@@ -102,6 +103,13 @@ struct WallSummary {
   bool settled = false;
   double settled_at_d_over_h = 0.0;
 };
+
+// The summary's part of summary.json: K_peak, d_over_H_at_peak,
+// K_critical, K_at_0.5pct (null when NaN), delta_mobilised_critical,
+// particle_size, H0, W, d_over_H_final, particles, steps, motion_steps,
+// seconds, ms_per_step, inertial_number, quasi_static. How the run
+// stopped is stop_json's (wall_scene.hpp).
+void to_json(nlohmann::json& j, const WallSummary& s);
 
 // The K- and delta-parts of the summary from the rows (timing, counts and
 // geometry are the scene's to fill). `window` = the final fraction of the
@@ -170,5 +178,15 @@ struct WallSnapshot {
   std::vector<SnapshotContact> contacts;
   VoidRatioGrid void_ratio;
 };
+
+// snapshots.json (format "rampart.wall-snapshots", version 2): the
+// snapshots in order, each with its d/H asked for and reached, K, the
+// particles, the contacts and the void-ratio grid (NaN cells null);
+// vectors as [x, y].
+nlohmann::json wall_snapshots_json(const std::vector<WallSnapshot>& snapshots);
+void to_json(nlohmann::json& j, const WallSnapshot& s);
+void to_json(nlohmann::json& j, const SnapshotParticle& p);
+void to_json(nlohmann::json& j, const SnapshotContact& c);
+void to_json(nlohmann::json& j, const VoidRatioGrid& g);
 
 }  // namespace rampart::dem

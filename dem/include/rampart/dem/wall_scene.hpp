@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -116,6 +117,17 @@ struct WallResult {
   WallSummary summary;
   std::uint64_t final_hash = 0;  // World::state_hash() at the end
 };
+
+// A result's part of summary.json: the summary's fields, state_hash (a
+// decimal string: JSON numbers lose 64-bit integers) and termination.
+// The rows are series.csv, the snapshots wall_snapshots_json.
+void to_json(nlohmann::json& j, const WallResult& r);
+
+// summary.json's "stop": the rule (travel | settled) and, for settled,
+// its window, tolerance, criterion, whether it held and the d/H the wall
+// stopped at.
+nlohmann::json stop_json(const WallSceneOptions::Stop& stop,
+                         const WallSummary& summary);
 
 // The scene with its World, for callers (and tests) that look inside.
 class WallScene {
