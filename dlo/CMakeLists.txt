@@ -22,6 +22,7 @@ add_library(rampart_dlo STATIC
   src/blocks.cpp
   src/block_wall.cpp
   src/block_mechanism.cpp
+  src/results_json.cpp
 )
 target_include_directories(rampart_dlo PUBLIC include PRIVATE src ${CHOLMOD_INCLUDE_DIR} ${GLPK_INCLUDE_DIR})
 target_link_libraries(rampart_dlo

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rampart/packing/chamfer.hpp"
+
 namespace rampart::packing {
 namespace {
 
@@ -283,6 +285,27 @@ AreaGrid solid_area_grid(const ParticleList& particles, const Rect& region,
       }
   }
   return g;
+}
+
+PackingStatistics packing_statistics(const Packing& p) {
+  PackingStatistics s;
+  double circ = 0.0;
+  for (const auto& cell : p.cells) circ += circularity(cell);
+  const double n = static_cast<double>(p.cells.size());
+  const double mean_area = p.cell_area_sum() / n;
+  double var = 0.0;
+  for (const auto& cell : p.cells)
+    var += (cell.area() - mean_area) * (cell.area() - mean_area);
+  s.cells = p.cells.size();
+  s.contacts = p.contacts.size();
+  s.domain_area = p.domain.area();
+  s.cell_area_sum = p.cell_area_sum();
+  s.void_ratio = void_ratio(p);
+  s.mean_area = mean_area;
+  s.area_cv = std::sqrt(var / n) / mean_area;
+  s.mean_circularity = circ / n;
+  s.grading = grading(p);
+  return s;
 }
 
 }  // namespace rampart::packing

@@ -86,38 +86,23 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
     throw SolveError(std::string("block analysis ") +
                      dlo::termination_name(r.termination) + ": " + r.message);
   const bool passive = o.mode == dlo::WallMode::kPassive;
-  int contacts = 0;
-  for (const dlo::BlockInterface& f : problem.interfaces)
-    contacts += f.b >= 0 ? 2 : 0;
-  nlohmann::json summary = {
-      {"scene", "dlo-blocks"},
-      {"K", dlo::block_wall_K(r.lambda, g)},
-      {"lambda", r.lambda},
-      {"wall_force", r.lambda},
-      {"mode", passive ? "passive" : "active"},
-      {"condition", std::string(1, o.condition)},
-      {"blocks", problem.blocks.size()},
-      {"interfaces", problem.interfaces.size()},
-      {"block_interfaces", g.block_interfaces},
-      {"contacts", contacts},
-      {"wall_contacts", g.wall_contacts},
-      {"dropped_interfaces", g.dropped_interfaces},
-      {"retained_height", g.retained_height},
-      {"raise", g.raise},
-      {"particle_size", g.particle_size},
-      {"bulk_unit_weight", g.bulk_unit_weight},
-      {"void_ratio", packing::void_ratio(pk)},
-      {"chamfer", pk.chamfer},
-      {"skin", pk.skin},
-      {"solver", so.solver},
-      {"lp_rows", r.lp_rows},
-      {"lp_columns", r.lp_columns},
-      {"lp_iterations", r.lp_iterations},
-      {"seconds", r.seconds},
-      {"termination", dlo::termination_name(r.termination)},
-      {"packing", source},
-      {"rampart_version", kVersion},
-      {"case", c.to_json()}};
+  // The solve's result, the problem's size and the wall's geometry, and
+  // what the case layer knows of the run.
+  nlohmann::json summary = r;
+  summary.update(nlohmann::json(problem));
+  summary.update(nlohmann::json(g));
+  summary["scene"] = "dlo-blocks";
+  summary["K"] = dlo::block_wall_K(r.lambda, g);
+  summary["wall_force"] = r.lambda;
+  summary["mode"] = passive ? "passive" : "active";
+  summary["condition"] = std::string(1, o.condition);
+  summary["void_ratio"] = packing::void_ratio(pk);
+  summary["chamfer"] = pk.chamfer;
+  summary["skin"] = pk.skin;
+  summary["solver"] = so.solver;
+  summary["packing"] = source;
+  summary["rampart_version"] = kVersion;
+  summary["case"] = c.to_json();
   prepare_output_dir(dir);
   write_resolved_case(dir, c);
   write_json_atomic(dir / "packing.json", packing::packing_to_json(pk));

@@ -22,19 +22,15 @@ std::string key_of(const std::string& why) {
   return "dlo";
 }
 
+// The solve's result, with the settings it ran with (dlo.solver,
+// dlo.adaptive) and the version.
 nlohmann::json solve_summary(const dlo::DloResult& r,
                              const dlo::DloOptions& o) {
-  return {{"nodes", r.nodes},
-          {"potential_discontinuities", r.potential_discontinuities},
-          {"lp_discontinuities", r.lp_discontinuities},
-          {"active_discontinuities", r.active_discontinuities},
-          {"solver", o.solver},
-          {"adaptive", o.adaptive},
-          {"lp_iterations", r.lp_iterations},
-          {"adaptive_rounds", r.adaptive_rounds},
-          {"seconds", r.seconds},
-          {"termination", dlo::termination_name(r.termination)},
-          {"rampart_version", kVersion}};
+  nlohmann::json s = r;
+  s["solver"] = o.solver;
+  s["adaptive"] = o.adaptive;
+  s["rampart_version"] = kVersion;
+  return s;
 }
 
 dlo::DloResult solve_or_throw(const dlo::Problem& p, const dlo::DloOptions& o) {

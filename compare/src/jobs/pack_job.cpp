@@ -55,31 +55,6 @@ std::string imc_series(const pk::ImcResult& r) {
   return csv.str();
 }
 
-nlohmann::json describe(const pk::Packing& p) {
-  double circ = 0.0;
-  for (const auto& cell : p.cells) circ += pk::circularity(cell);
-  const double n = static_cast<double>(p.cells.size());
-  const double mean_area = p.cell_area_sum() / n;
-  double var = 0.0;
-  for (const auto& cell : p.cells)
-    var += (cell.area() - mean_area) * (cell.area() - mean_area);
-  const pk::Grading g = pk::grading(p);
-  return {{"cells", p.cells.size()},
-          {"contacts", p.contacts.size()},
-          {"domain_area", p.domain.area()},
-          {"cell_area_sum", p.cell_area_sum()},
-          {"void_ratio", pk::void_ratio(p)},
-          {"mean_area", mean_area},
-          {"area_cv", std::sqrt(var / n) / mean_area},
-          {"mean_circularity", circ / n},
-          {"grading",
-           {{"D10", g.d10},
-            {"D30", g.d30},
-            {"D60", g.d60},
-            {"U", g.uniformity},
-            {"Z", g.curvature}}}};
-}
-
 }  // namespace
 
 PackResult make_pack(const Case& c) {
@@ -102,14 +77,8 @@ PackResult make_pack(const Case& c) {
       throw InputError("packing.imc: " + why, "packing.imc.mean");
     const pk::ImcResult r = pk::run_imc(domain, seeds, io);
     seeds = r.seeds;
-    imc_summary = {{"target", c.get_string("packing.imc.target")},
-                   {"error_initial", r.error_initial},
-                   {"error_final", r.error_final},
-                   {"iterations", r.iterations},
-                   {"attempts", r.attempts},
-                   {"accepted", r.accepted},
-                   {"stop_reason", r.stop_reason},
-                   {"seconds", r.seconds}};
+    imc_summary = r;
+    imc_summary["target"] = c.get_string("packing.imc.target");
     out.imc_csv = imc_series(r);
   }
 
@@ -131,14 +100,15 @@ PackResult make_pack(const Case& c) {
                           tessellation.min_edge))
     throw InputError("packing." + why, "packing.skin");
 
-  nlohmann::json s = describe(out.packing);
+  // The packing's statistics and what became of the seeds, and what the
+  // case layer knows of the run.
+  nlohmann::json s = pk::packing_statistics(out.packing);
   s["scene"] = "pack";
   s["rampart_version"] = kVersion;
-  s["seeds"] = {{"kind", c.get_string("packing.seeds")},
-                {"seed", c.get_int("scene.seed")},
-                {"requested", so.count},
-                {"merged", report.merged_seeds},
-                {"moved_off_boundary", report.moved_seeds}};
+  s["seeds"] = report;
+  s["seeds"]["kind"] = c.get_string("packing.seeds");
+  s["seeds"]["seed"] = c.get_int("scene.seed");
+  s["seeds"]["requested"] = so.count;
   s["chamfer"] = out.packing.chamfer;
   s["skin"] = out.packing.skin;
   if (!imc_summary.is_null()) s["imc"] = imc_summary;

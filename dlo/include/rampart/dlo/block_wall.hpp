@@ -15,6 +15,7 @@
 // ratio.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "rampart/dlo/blocks.hpp"
@@ -49,6 +50,9 @@ struct BlockWallGeometry {
   int block_interfaces = 0;       // block-block interfaces kept
   int dropped_interfaces = 0;     // tessellation contacts with no overlap left
 };
+
+// The geometry's part of summary.json, under the field names.
+void to_json(nlohmann::json& j, const BlockWallGeometry& g);
 
 // Builds the problem. Each tessellation contact becomes an interface over
 // the part both cells still share (the overlap of their facing edges

@@ -21,6 +21,7 @@
 // energy is dissipated and lambda is the work done against the loads.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,10 @@ struct BlockProblem {
   bool validate(std::string* why) const;
 };
 
+// A problem's part of summary.json, its size: blocks, interfaces and
+// contacts (a block-block interface once for each of its two blocks).
+void to_json(nlohmann::json& j, const BlockProblem& p);
+
 struct BlockSolveOptions {
   std::string solver = "ipm";  // ipm | glpk | ipopt
   double tolerance = 1e-9;
@@ -106,6 +111,11 @@ struct BlockResult {
   double seconds = 0.0;
   bool ok() const { return termination == LpTermination::kOptimal; }
 };
+
+// A solve's part of summary.json: lambda, lp_rows, lp_columns,
+// lp_iterations, seconds, termination. The motion and the interfaces are
+// block_mechanism_json's (block_mechanism.hpp).
+void to_json(nlohmann::json& j, const BlockResult& r);
 
 // The LP of a problem (exposed for tests and benchmarks); column 0 is
 // lambda.

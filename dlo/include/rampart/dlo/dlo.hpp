@@ -19,6 +19,7 @@
 // i.e. the force it exerts along its velocity.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,12 @@ struct DloResult {
   double seconds = 0.0;
   std::vector<DloLine> mechanism;  // lines with a non-zero jump
 };
+
+// A solve's part of summary.json: nodes, potential_discontinuities,
+// lp_discontinuities, active_discontinuities, lp_iterations,
+// adaptive_rounds, seconds, termination. The mechanism is
+// mechanism_json's (mechanism.hpp).
+void to_json(nlohmann::json& j, const DloResult& r);
 
 DloResult solve_dlo(const Problem& problem, const DloOptions& options);
 

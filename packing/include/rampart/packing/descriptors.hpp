@@ -1,6 +1,8 @@
 // Shape and size descriptors (methods §2.5).
 #pragma once
 
+#include <cstddef>
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "rampart/packing/packing.hpp"
@@ -48,6 +50,25 @@ double percentile(std::vector<double> values, double p);
 Grading grading(const std::vector<double>& min_diameters);
 Grading grading(const ParticleList& particles);
 Grading grading(const Packing& packing);
+// {"D10", "D30", "D60", "U", "Z"}.
+void to_json(nlohmann::json& j, const Grading& g);
+
+// A tessellation's cells at a glance (summary.json of a packing).
+struct PackingStatistics {
+  std::size_t cells = 0;
+  std::size_t contacts = 0;
+  double domain_area = 0.0;       // m2
+  double cell_area_sum = 0.0;     // m2
+  double void_ratio = 0.0;        // (domain - cell area) / cell area
+  double mean_area = 0.0;         // m2 per cell
+  double area_cv = 0.0;           // standard deviation / mean of the areas
+  double mean_circularity = 0.0;  // of the cells
+  Grading grading;
+};
+// Requires at least one cell.
+PackingStatistics packing_statistics(const Packing& packing);
+// Under the field names, the grading as above.
+void to_json(nlohmann::json& j, const PackingStatistics& s);
 
 // Void ratio inside `region`: (region area - solid area in it) / solid
 // area in it, from exact polygon and disc intersection areas.

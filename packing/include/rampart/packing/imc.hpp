@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,11 @@ struct ImcResult {
   std::string stop_reason;     // "tolerance" | "max_attempts" | "stalled"
   std::vector<ImcStep> steps;  // one per iteration
 };
+
+// A run's part of summary.json: error_initial, error_final, iterations,
+// attempts, accepted, stop_reason, seconds. The seeds are the packing's,
+// the steps imc.csv.
+void to_json(nlohmann::json& j, const ImcResult& r);
 
 // Bin index of a value (values beyond the range fall in the end bins).
 int imc_bin(const ImcOptions& options, double value);

@@ -6,6 +6,7 @@
 // near-coincident ones merged) -> cells and contacts.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct TessellationReport {
   int moved_seeds = 0;   // seeds moved off the boundary
   int mirror_seeds = 0;  // mirror images used to close boundary cells
 };
+
+// What summary.json tells of the seeds: merged and moved_off_boundary (ok
+// and error are the caller's to act on; the mirror images are the
+// tessellation's own).
+void to_json(nlohmann::json& j, const TessellationReport& r);
 
 // Cells tile `domain` exactly (areas sum to its area up to rounding);
 // every shared edge is the same pair of points in both cells. Seeds must
