@@ -74,6 +74,7 @@ rampart_test(test_dem dem
   dem/test_wall_scene.cpp
   dem/test_wall_settle.cpp
   dem/test_biaxial.cpp
+  dem/test_results_json.cpp
 )
 # Deposition, ramps and the polygon pieces are private to dem; the tests
 # drive them directly.

@@ -24,8 +24,8 @@
 
 namespace rampart::dem {
 
-// Deposition aims at the fill plus this many particle sizes, trimmed off
-// afterwards, so that the surface left is flat.
+// Deposition aims at the fill plus this many particle sizes, so that the
+// trim that follows leaves a level surface (particle sizes).
 inline constexpr double kTrimSizes = 1.5;
 
 // --- running --------------------------------------------------------------

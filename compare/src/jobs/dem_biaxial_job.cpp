@@ -1,6 +1,5 @@
 #include "rampart/compare/jobs/dem_biaxial_job.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
