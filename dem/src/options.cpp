@@ -2,8 +2,8 @@
 // (a nested struct's fields under its member name, "guard.energy_factor").
 #include <cmath>
 
+#include "deposition.hpp"
 #include "rampart/dem/body.hpp"
-#include "rampart/dem/deposition.hpp"
 #include "rampart/dem/world_options.hpp"
 
 namespace rampart::dem {

@@ -1,6 +1,7 @@
 #include "rampart/dem/scene_options.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace rampart::dem {
 namespace {
@@ -72,6 +73,20 @@ bool validate_scene_groups(const SceneParticles& particles,
     return false;
   }
   return true;
+}
+
+SceneBackfill SceneBackfill::deposited(packing::ParticleList particles) {
+  SceneBackfill b;
+  b.particles = std::move(particles);
+  return b;
+}
+
+SceneBackfill SceneBackfill::placed(const packing::Packing& packing) {
+  SceneBackfill b;
+  b.particles = packing::particles_from_cells(packing);
+  b.in_situ = true;
+  b.domain = packing.domain;
+  return b;
 }
 
 }  // namespace rampart::dem

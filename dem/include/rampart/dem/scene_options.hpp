@@ -3,10 +3,11 @@
 // `dem.dt`, and so on, so a refused field already names its key.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "rampart/base/invalid.hpp"
-#include "rampart/dem/ramps.hpp"
+#include "rampart/packing/packing.hpp"
 #include "rampart/packing/shapes.hpp"
 
 namespace rampart::dem {
@@ -25,6 +26,14 @@ struct ScenePacking {
   double skin = 0.001;  // m; contact skin (polygon radius), [0, 0.05]
 };
 
+// Gradual changes to a settled assembly (the friction ramp, the biaxial's
+// gravity ramp; ramps.hpp): `changes` increments, `steps_between` solver
+// steps after each.
+struct RampOptions {
+  int changes = 10;         // number of increments, >= 1
+  long steps_between = 30;  // solver steps after each increment, >= 0
+};
+
 struct SceneDem {
   double dt = 1.0 / 60.0;              // s; (0, 0.1]
   int velocity_iterations = 8;         // [1, 1000]
@@ -32,6 +41,29 @@ struct SceneDem {
   double gravity = 0.1;                // m/s2 during deposition, > 0
   double deposition_friction = 0.1;    // [0, 2]
   long deposition_max_steps = 200000;  // settle step limit
+};
+
+// The caps on a scene's motion (the wall's travel, the biaxial's
+// shearing); a run that reaches one ends with kStepLimit.
+struct SceneLimits {
+  long max_steps = 10000000;  // cap on the motion's steps
+  double max_seconds = 0.0;   // wall-clock cap of the motion, 0 = none
+};
+
+// A backfill given instead of generated shapes. Its particle size d is
+// the mean equivalent diameter sqrt(4 A / pi), the size of a Voronoi
+// cell. Deposited: the particles are dropped like generated shapes (e.g.
+// Voronoi particles). In situ: they are placed where they are (a packing
+// of skin-shrunk cells), the domain's lower-left corner moved to (0, 0);
+// no deposition, no trim. Each scene says what its domain stands for
+// (wall_scene.hpp, biaxial_scene.hpp).
+struct SceneBackfill {
+  packing::ParticleList particles;
+  bool in_situ = false;
+  packing::Rect domain;  // in situ only
+
+  static SceneBackfill deposited(packing::ParticleList particles);
+  static SceneBackfill placed(const packing::Packing& packing);
 };
 
 // Checks the shared groups; on failure `why` names the field by its case
