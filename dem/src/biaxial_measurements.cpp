@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "rampart/base/angles.hpp"
-
 #include "rampart/dem/biaxial_scene.hpp"
 
 namespace rampart::dem {

@@ -181,7 +181,7 @@ TEST(LpBackends, InvalidModelIsARefusedCallNotASolveStatus) {
   m.rhs = {1, 1};
   m.add_column(1, {{0, 1}});
   m.add_column(1, {{2, 1}});  // row 2 of a 2-row model
-  for (const std::string& backend : lp_solver_names()) {
+  for (const char* backend : {"ipm", "glpk", "ipopt"}) {
     SCOPED_TRACE(backend);
     const LpSolution s = make_lp_solver(backend)->solve(m, LpOptions{});
     EXPECT_TRUE(s.refused());
@@ -192,7 +192,7 @@ TEST(LpBackends, InvalidModelIsARefusedCallNotASolveStatus) {
   LpModel infeasible(1);
   infeasible.rhs = {1};
   infeasible.add_column(1, {{0, -1}});
-  for (const std::string& backend : lp_solver_names()) {
+  for (const char* backend : {"ipm", "glpk", "ipopt"}) {
     SCOPED_TRACE(backend);
     const LpSolution s =
         make_lp_solver(backend)->solve(infeasible, LpOptions{});
