@@ -7,7 +7,7 @@ DEMO_CASE ?= cases/compare.toml
 DEMO_OUT ?= out/demo
 
 # Debian 12 packages the build and the tests need.
-APT_PACKAGES := g++ cmake make pkg-config clang-format \
+APT_PACKAGES := g++ cmake make pkg-config clang-format universal-ctags \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
   libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev \

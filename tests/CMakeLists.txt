@@ -125,3 +125,21 @@ add_test(NAME architecture.references_check_detects_outside_citations
 set_tests_properties(architecture.references
                      architecture.references_check_detects_outside_citations
                      PROPERTIES LABELS architecture)
+
+# Short functions: none in the libraries over 200 lines, measured by
+# Universal Ctags (`make deps` installs it); and that the check refuses a
+# function one line too long.
+find_program(RAMPART_CTAGS NAMES ctags-universal universal-ctags ctags REQUIRED)
+add_test(NAME architecture.function_length
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
+                 -DCTAGS=${RAMPART_CTAGS} -DMAX=200
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_function_length.cmake)
+add_test(NAME architecture.function_length_check_detects_long_functions
+         COMMAND ${CMAKE_COMMAND}
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_function_length.cmake
+                 -DCTAGS=${RAMPART_CTAGS}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/function_length_fixtures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_function_length_detects.cmake)
+set_tests_properties(architecture.function_length
+                     architecture.function_length_check_detects_long_functions
+                     PROPERTIES LABELS architecture)
