@@ -11,6 +11,7 @@ add_library(rampart_packing STATIC
   src/dynamic_delaunay.cpp
   src/delaunay.cpp
   src/packing_io.cpp
+  src/packing_check.cpp
   src/results_json.cpp
 )
 target_include_directories(rampart_packing

@@ -91,7 +91,8 @@ target_include_directories(test_dem PRIVATE ${CMAKE_SOURCE_DIR}/dem/src)
 # Every model at the edges of its inputs (quick versions; the long ones
 # are bench/extremes_long.sh).
 set(RAMPART_TEST_LIBS "")
-rampart_test(test_extremes extremes extremes/test_extremes.cpp)
+rampart_test(test_extremes extremes extremes/test_extremes.cpp
+  extremes/test_hostile_files.cpp)
 target_compile_definitions(test_extremes PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "rampart/packing/packing_check.hpp"
 
 namespace rampart::packing {
 namespace {
@@ -19,7 +23,7 @@ json points(const ConvexPolygon& poly) {
 }
 
 [[noreturn]] void malformed(const std::string& where, const std::string& rule) {
-  throw std::runtime_error("packing.json: " + where + ": " + rule);
+  throw PackingFormatError(Invalid{where, {}, rule});
 }
 
 const json& field(const json& obj, const char* key, const std::string& where) {
@@ -35,8 +39,18 @@ double number(const json& j, const std::string& where) {
   return v;
 }
 
+// An index or a count: refused, never wrapped, when an int cannot hold it.
 int integer(const json& j, const std::string& where) {
   if (!j.is_number_integer()) malformed(where, "expected an integer");
+  const bool fits =
+      j.is_number_unsigned()
+          ? j.get<std::uint64_t>() <=
+                static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+          : j.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                j.get<std::int64_t>() <= std::numeric_limits<int>::max();
+  if (!fits)
+    throw PackingFormatError(
+        Invalid{where, j.dump(), "is out of range for an index"});
   return j.get<int>();
 }
 
@@ -51,10 +65,7 @@ ConvexPolygon read_polygon(const json& j, const std::string& where) {
   std::vector<Vec2> v;
   for (std::size_t k = 0; k < j.size(); ++k)
     v.push_back(read_point(j[k], where + "[" + std::to_string(k) + "]"));
-  ConvexPolygon p(std::move(v));
-  if (!p.is_convex_ccw(1e-9))
-    malformed(where, "polygon must be convex and counter-clockwise");
-  return p;
+  return ConvexPolygon(std::move(v));
 }
 
 void check_header(const json& doc) {
@@ -86,6 +97,10 @@ json header(const Rect& d) {
 }
 
 }  // namespace
+
+PackingFormatError::PackingFormatError(Invalid why)
+    : std::runtime_error("packing.json: " + why.message()),
+      why_(std::move(why)) {}
 
 json packing_to_json(const Packing& p) {
   json doc = header(p.domain);
@@ -145,11 +160,8 @@ Packing packing_from_json(const json& doc) {
     if (cells[i].contains("seed"))
       p.seeds.push_back(read_point(cells[i]["seed"], where + ".seed"));
   }
-  if (!p.seeds.empty() && p.seeds.size() != p.cells.size())
-    malformed("cells", "either every cell or none has a seed");
   const json& contacts = field(doc, "contacts", "document");
   if (!contacts.is_array()) malformed("contacts", "expected an array");
-  const int n = static_cast<int>(p.cells.size());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const std::string where = "contacts[" + std::to_string(i) + "]";
     const json& c = contacts[i];
@@ -158,8 +170,6 @@ Packing packing_from_json(const json& doc) {
     k.b = integer(field(c, "b", where), where + ".b");
     k.edge_a = integer(field(c, "edge_a", where), where + ".edge_a");
     k.edge_b = integer(field(c, "edge_b", where), where + ".edge_b");
-    if (k.a < 0 || k.a >= n || k.b < 0 || k.b >= n || k.a == k.b)
-      malformed(where, "a and b must be two different cell ids");
     const json& s = field(c, "segment", where);
     if (!s.is_array() || s.size() != 2)
       malformed(where + ".segment", "expected two points");
@@ -167,6 +177,8 @@ Packing packing_from_json(const json& doc) {
     k.q = read_point(s[1], where + ".segment[1]");
     p.contacts.push_back(k);
   }
+  Invalid why;
+  if (!check_packing(p, &why)) throw PackingFormatError(std::move(why));
   return p;
 }
 
@@ -191,6 +203,9 @@ ParticleList particles_from_json(const json& doc) {
       q.shape.kind = ShapeKind::kPolygon;
       q.shape.polygon =
           read_polygon(field(j, "vertices", where), where + ".vertices");
+      if (!q.shape.polygon.is_convex_ccw(1e-9))
+        malformed(where + ".vertices",
+                  "polygon must be convex and counter-clockwise");
     } else {
       malformed(where + ".shape", "must be \"polygon\" or \"disc\"");
     }

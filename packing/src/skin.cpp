@@ -68,9 +68,13 @@ bool shrink_by_skin(const Packing& in, double t, Packing* out, std::string* why,
     }
     out->cells[i] = std::move(s);
   }
+  // An edge the chamfer cut away (-1) stays cut away: it has no normal to
+  // match, and edge -1 read as an index is no edge at all.
   for (Contact& c : out->contacts) {
-    c.edge_a = matching_edge(in.cells[c.a], c.edge_a, out->cells[c.a]);
-    c.edge_b = matching_edge(in.cells[c.b], c.edge_b, out->cells[c.b]);
+    if (c.edge_a >= 0)
+      c.edge_a = matching_edge(in.cells[c.a], c.edge_a, out->cells[c.a]);
+    if (c.edge_b >= 0)
+      c.edge_b = matching_edge(in.cells[c.b], c.edge_b, out->cells[c.b]);
   }
   return true;
 }

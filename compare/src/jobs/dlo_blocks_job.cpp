@@ -30,6 +30,9 @@ packing::Packing read_packing(const std::string& path) {
                            "shared edges; give a tessellation)",
                        "blocks.packing");
     return p;
+  } catch (const packing::PackingFormatError& e) {
+    throw InputError(e.why(), "blocks.packing",
+                     "blocks.packing = \"" + path + "\": ");
   } catch (const nlohmann::json::exception& e) {
     throw InputError("blocks.packing = \"" + path + "\": " + e.what(),
                      "blocks.packing");

@@ -17,8 +17,10 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
+#include "rampart/base/invalid.hpp"
 #include "rampart/packing/packing.hpp"
 
 namespace rampart::packing {
@@ -29,8 +31,22 @@ nlohmann::json packing_to_json(const Packing& packing);
 nlohmann::json particles_to_json(const Rect& domain,
                                  const ParticleList& particles);
 
-// Reads the cells and contacts back. Throws std::runtime_error naming the
-// offending field for a malformed document or an unknown version.
+// A document refused: which field ("cells[4].vertices[2]",
+// "contacts[7].edge_a"), its value and the rule, as the validation
+// vocabulary says; what() is "packing.json: " + why().message().
+class PackingFormatError : public std::runtime_error {
+ public:
+  explicit PackingFormatError(Invalid why);
+  const Invalid& why() const { return why_; }
+
+ private:
+  Invalid why_;
+};
+
+// Reads the cells and contacts back and checks them (check_packing, so a
+// packing read is as safe to use as one built here). Throws
+// PackingFormatError for a malformed document, an unknown version or a
+// packing that breaks a rule.
 Packing packing_from_json(const nlohmann::json& document);
 ParticleList particles_from_json(const nlohmann::json& document);
 

@@ -1,0 +1,89 @@
+// Input files written to break the loaders: a packing.json whose indices
+// or coordinates lie, TOML nested far beyond the schema, study files with
+// fields of the wrong type or strings that would reach a script. Each is
+// refused with exit 2 naming the field, error.json written and nothing
+// else; none crashes.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "../compare/cli_helpers.hpp"
+
+using namespace rampart_test;
+using nlohmann::json;
+
+namespace {
+
+// Runs `args --out DIR`; expects exit 2, `names` in the message, and an
+// output folder holding error.json alone.
+void expect_refused(const std::string& name, const std::string& args,
+                    const std::string& names) {
+  const fs::path d = fresh_dir("hostile_" + name);
+  const CliRun r = rampart(args + " --out " + d.string());
+  EXPECT_EQ(r.code, 2) << name << "\n" << r.out;
+  EXPECT_NE(r.out.find(names), std::string::npos) << name << "\n" << r.out;
+  std::vector<std::string> written;
+  if (fs::exists(d))
+    for (const auto& e : fs::directory_iterator(d))
+      written.push_back(e.path().filename().string());
+  EXPECT_EQ(written, std::vector<std::string>{"error.json"}) << name;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+// A small tessellation from `rampart pack`, its document.
+json packing_document() {
+  static const fs::path pk = [] {
+    const fs::path d = fresh_dir("hostile_pack");
+    EXPECT_EQ(rampart("pack --domain 6 3 --count 60 --chamfer 0.1 --out " +
+                      d.string())
+                  .code,
+              0);
+    return d;
+  }();
+  return read_json(pk / "packing.json");
+}
+
+std::size_t kept_contact(const json& doc) {
+  for (std::size_t i = 0; i < doc["contacts"].size(); ++i)
+    if (doc["contacts"][i]["edge_a"] >= 0 && doc["contacts"][i]["edge_b"] >= 0)
+      return i;
+  return 0;
+}
+
+void expect_packing_refused(const std::string& name, const json& doc,
+                            const std::string& field) {
+  const fs::path file =
+      fs::temp_directory_path() / ("rampart_hostile_" + name + ".packing.json");
+  write_text(file, doc.dump());
+  expect_refused(name, "dlo blocks --condition A --packing " + file.string(),
+                 field);
+}
+
+}  // namespace
+
+TEST(HostileFiles, PackingEdgeIndicesOutsideTheirCell) {
+  const json good = packing_document();
+  const std::size_t i = kept_contact(good);
+  const std::string field = "contacts[" + std::to_string(i) + "].edge_a";
+  // 1000000 crashed the block analysis; 100 read past the cell and
+  // changed K; -2 was taken for an edge.
+  for (const int bad : {1000000, 100, -2}) {
+    json doc = good;
+    doc["contacts"][i]["edge_a"] = bad;
+    expect_packing_refused("edge_" + std::to_string(bad), doc,
+                           field + " = " + std::to_string(bad));
+  }
+}
+
+TEST(HostileFiles, PackingCellOutsideTheDomainAndNegativeChamfer) {
+  json doc = packing_document();
+  for (auto& v : doc["cells"][5]["vertices"]) v[0] = v[0].get<double>() + 1000;
+  expect_packing_refused("far_cell", doc, "cells[5].vertices[0]");
+  doc = packing_document();
+  doc["chamfer"] = -0.1;
+  expect_packing_refused("negative_chamfer", doc, "chamfer = -0.1");
+}
