@@ -19,6 +19,7 @@ add_library(rampart_compare STATIC
   src/biaxial/biaxial_study.cpp
   src/biaxial/small_strain_fit.cpp
   src/case/case_file.cpp
+  src/case/toml_depth.cpp
   src/case/case_schema.cpp
   src/case/presets.cpp
   src/core/csv.cpp

@@ -38,6 +38,7 @@ rampart_test(test_compare compare
   compare/test_field_maps.cpp
   compare/test_study.cpp
   compare/test_worker_pool.cpp
+  compare/test_toml_depth.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"

@@ -87,3 +87,26 @@ TEST(HostileFiles, PackingCellOutsideTheDomainAndNegativeChamfer) {
   doc["chamfer"] = -0.1;
   expect_packing_refused("negative_chamfer", doc, "chamfer = -0.1");
 }
+
+TEST(HostileFiles, TomlNestedBeyondTheSchema) {
+  // 100 000 levels overflowed the parser's stack (SIGSEGV).
+  std::string parts = "a";
+  for (int k = 1; k < 100000; ++k) parts += ".a";
+  const fs::path dir = fs::temp_directory_path();
+  write_text(dir / "rampart_hostile_deep.toml", "[" + parts + "]\n");
+  expect_refused("deep_table",
+                 "run " + (dir / "rampart_hostile_deep.toml").string(),
+                 "nesting deeper than 64");
+  write_text(dir / "rampart_hostile_deep_key.toml", parts + " = 1\n");
+  expect_refused("deep_key",
+                 "run " + (dir / "rampart_hostile_deep_key.toml").string(),
+                 "nesting deeper than 64");
+  write_text(dir / "rampart_hostile_deep_study.toml",
+             "[study]\nbase = \"x.toml\"\n" + parts + " = 1\n");
+  const fs::path out = fresh_dir("hostile_deep_study");
+  const CliRun r =
+      rampart("sweep " + (dir / "rampart_hostile_deep_study.toml").string() +
+              " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("nesting deeper than 64"), std::string::npos) << r.out;
+}

@@ -18,6 +18,7 @@
 
 #include "rampart/base/version.hpp"
 #include "rampart/compare/case/presets.hpp"
+#include "rampart/compare/case/toml_depth.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -227,9 +228,12 @@ std::string_view trim(std::string_view s) {
 const toml::node* parse_toml_value(std::string_view raw, toml::table& doc) {
   try {
     const std::string text = "v = " + std::string(raw) + "\n";
+    check_toml_depth(text, "--set");
     doc = toml::parse(std::string_view(text), std::string_view("--set"));
   } catch (const toml::parse_error&) {
     return nullptr;
+  } catch (const InputError&) {
+    return nullptr;  // nested too deep to parse: not a value of the schema
   }
   if (doc.size() != 1) return nullptr;
   return doc.get("v");
@@ -386,6 +390,7 @@ void apply_overrides(Case& c, const std::vector<std::string>& overrides) {
 Case load_case_string(std::string_view text,
                       const std::vector<std::string>& overrides,
                       std::string_view source_name) {
+  check_toml_depth(text, source_name);
   toml::table doc;
   try {
     doc = toml::parse(text, source_name);

@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <set>
+#include <sstream>
+
+#include "rampart/compare/case/toml_depth.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -123,9 +127,15 @@ std::string case_content_hash(const Case& c) {
 }
 
 Study load_study(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad())
+    throw InputError(file.string() + ": cannot be read", "study");
+  check_toml_depth(text.str(), file.string());
   toml::table doc;
   try {
-    doc = toml::parse_file(file.string());
+    doc = toml::parse(text.str(), file.string());
   } catch (const toml::parse_error& e) {
     throw InputError(file.string() + ": " + std::string(e.description()),
                      "study");
