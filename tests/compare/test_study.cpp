@@ -180,6 +180,54 @@ TEST(Study, BadStudiesNameTheField) {
             std::string::npos);
 }
 
+// Fields of the wrong type, unknown keys and strings that would reach
+// sweep.sbatch: each an error naming the field, never dropped.
+TEST(Study, EveryFieldIsTypedAndChecked) {
+  const std::string head = "[study]\nbase = \"base.toml\"\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"[study]\nbase = \"base.toml\"\nset = \"dlo.nodes=80\"\n",
+       "study.set: must be an array of strings"},
+      {"[study]\nbase = \"base.toml\"\nset = [80]\n", "study.set"},
+      {"[study]\nbase = 3\n", "study.base: must be a string"},
+      {"[study]\nbase = \"base.toml\"\ncombine = 1\n", "study.combine"},
+      {head + "[slurm]\ntime = 30\n", "slurm.time: must be a string"},
+      {head + "[slurm]\nmem = 4\n", "slurm.mem"},
+      {head + "[slurm]\npartition = \"short\\n#SBATCH --uid=0\"\n",
+       "slurm.partition"},
+      {head + "[slurm]\npartition = \"a;rm\"\n", "slurm.partition"},
+      {head + "[slurm]\ntime = \"$(id)\"\n", "slurm.time"},
+      {head + "[slurm]\nmem = \"4G`id`\"\n", "slurm.mem"},
+      {head + "[slurm]\ntime = \"\"\n", "slurm.time"},
+      {head + "[slurm]\ncpus_per_task = 2.5\n", "slurm.cpus_per_task"},
+      {head + "[slurm]\ncpus_per_task = 4294967297\n", "slurm.cpus_per_task"},
+      {head + "[slurm]\ntasks = \"4\"\n", "slurm.tasks"},
+      {head + "[slurm]\naccount = \"x\"\n", "slurm.account: unknown field"},
+      {head + "[report]\nx = 3\n", "report.x"},
+      {head + "[report]\nx = \"K\"\ny = \"K\"\n", "report.y"},
+      {head + "[report]\nx = [\"K\", 3]\ny = [\"K\"]\n", "report.x"},
+      {head + "[report]\nz = 1\n", "report.z: unknown field"},
+      {"report = 3\n" + head, "report: must be a [report] table"},
+      {"slurm = \"big\"\n" + head, "slurm: must be a [slurm] table"},
+      {"axis = 1\n" + head, "axis: use [[axis]] tables"},
+      {head + "[[axis]]\nkey = \"dlo.phi\"\nfrom = 20\nto = 30\n"
+              "count = 3\nlog = \"yes\"\n",
+       "axis[0].log"},
+  };
+  int k = 0;
+  for (const auto& [text, want] : bad) {
+    const std::string e =
+        error_of(write_study("typed" + std::to_string(k++), kBase, text));
+    EXPECT_NE(e.find(want), std::string::npos) << text << "\n-> " << e;
+  }
+  // Plain words pass as before.
+  const Study s = load_study(write_study(
+      "typed_ok", kBase,
+      head + "[slurm]\ntime = \"1-00:00:00\"\nmem = \"16G\"\n"
+             "partition = \"gpu-short\"\ncpus_per_task = 8\ntasks = 0\n"));
+  EXPECT_EQ(s.slurm.partition, "gpu-short");
+  EXPECT_EQ(s.slurm.cpus_per_task, 8);
+}
+
 // Every shipped study loads and expands (quick and full).
 TEST(Study, ShippedStudiesLoad) {
   int n = 0;

@@ -110,3 +110,27 @@ TEST(HostileFiles, TomlNestedBeyondTheSchema) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("nesting deeper than 64"), std::string::npos) << r.out;
 }
+
+TEST(HostileFiles, StudyFieldsAreTypedAndSlurmStringsPlain) {
+  const fs::path dir = fresh_dir("hostile_study_files");
+  fs::create_directories(dir);
+  write_text(dir / "base.toml",
+             "[scene]\nkind = \"dlo-wall\"\n[dlo]\nnodes = 60\n");
+  const std::string head = "[study]\nbase = \"base.toml\"\n";
+  // A newline in the partition wrote an #SBATCH line of its own; the
+  // others were dropped and the study ran at full size.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {head + "[slurm]\npartition = \"short\\n#SBATCH --uid=0\"\n",
+       "slurm.partition"},
+      {"[study]\nbase = \"base.toml\"\nset = \"dlo.nodes=80\"\n", "study.set"},
+      {head + "[slurm]\ntime = 30\n", "slurm.time"},
+      {head + "[report]\nx = 3\n", "report.x"},
+  };
+  int k = 0;
+  for (const auto& [text, field] : bad) {
+    const fs::path study = dir / ("study" + std::to_string(k++) + ".toml");
+    write_text(study, text);
+    expect_refused("study" + std::to_string(k),
+                   "sweep " + study.string() + " --emit-slurm", field);
+  }
+}

@@ -3,9 +3,12 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -34,6 +37,15 @@ std::string set_text(const toml::node& n) {
     return out + "]";
   }
   return "";
+}
+
+// A refused value as the file wrote it, or its type when it has no text.
+std::string set_text_or_type(const toml::node& n) {
+  if (n.is_table()) return "a table";
+  if (n.is_array() && n.as_array()->empty()) return "[]";
+  const std::string text = set_text(n);
+  if (text.empty()) return "a date or time";
+  return n.is_string() ? "\"" + text + "\"" : text;
 }
 
 std::optional<double> number(const toml::node* n) {
@@ -84,6 +96,8 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
                         "needs values = [...] or numbers from and to");
     const auto step = number(t.get("step")), count = number(t.get("count"));
     const auto* log = t.get_as<bool>("log");
+    if (t.contains("log") && log == nullptr)
+      throw study_error(file, at + ".log", "must be true or false");
     const bool geometric = log != nullptr && **log;
     if (step && count)
       throw study_error(file, at, "give step or count, not both");
@@ -119,6 +133,162 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
   return axis;
 }
 
+const toml::table& table_of(const fs::path& file, const std::string& name,
+                            const toml::node& n) {
+  if (!n.is_table())
+    throw study_error(file, name, "must be a [" + name + "] table");
+  return *n.as_table();
+}
+
+void check_known(const fs::path& file, const std::string& table,
+                 const toml::table& t, const std::set<std::string>& known,
+                 const char* list) {
+  for (auto&& [k, v] : t)
+    if (!known.count(std::string(k.str())))
+      throw study_error(file, table + "." + std::string(k.str()),
+                        std::string("unknown field (") + list + ")");
+}
+
+void check_tables(const fs::path& file, const toml::table& doc) {
+  for (auto&& [k, v] : doc) {
+    static const std::set<std::string> tables = {"study", "axis", "report",
+                                                 "slurm"};
+    if (!tables.count(std::string(k.str())))
+      throw study_error(file, std::string(k.str()),
+                        "unknown table (study, axis, report, slurm)");
+  }
+}
+
+// A field's value as a string; a value of another type is an error, not
+// a field left at its default.
+std::optional<std::string> string_field(const fs::path& file,
+                                        const std::string& field,
+                                        const toml::table& t,
+                                        std::string_view key) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return std::nullopt;
+  if (!n->is_string())
+    throw study_error(file, field,
+                      "must be a string, got " + set_text_or_type(*n));
+  return **n->as_string();
+}
+
+// A string or an array of strings (a lone string is a list of one when
+// `one_allowed`).
+std::vector<std::string> strings_field(const fs::path& file,
+                                       const std::string& field,
+                                       const toml::node& n, bool one_allowed) {
+  if (one_allowed && n.is_string()) return {**n.as_string()};
+  if (!n.is_array())
+    throw study_error(file, field,
+                      one_allowed ? "must be a string or an array of strings"
+                                  : "must be an array of strings");
+  std::vector<std::string> out;
+  for (const toml::node& e : *n.as_array()) {
+    if (!e.is_string())
+      throw study_error(file, field,
+                        "entries must be strings, got " + set_text_or_type(e));
+    out.push_back(**e.as_string());
+  }
+  return out;
+}
+
+void read_study_table(const fs::path& file, const toml::table& doc, Study* s) {
+  const toml::node* node = doc.get("study");
+  if (node == nullptr)
+    throw study_error(file, "study", "missing [study] table");
+  const toml::table& study = table_of(file, "study", *node);
+  check_known(file, "study", study, {"base", "combine", "set"},
+              "base, combine, set");
+  const auto base = string_field(file, "study.base", study, "base");
+  if (!base)
+    throw study_error(file, "study.base", "missing (the base case file)");
+  s->base = file.parent_path() / *base;
+  if (!fs::exists(s->base))
+    throw study_error(
+        file, "study.base",
+        "\"" + *base + "\": no such file (" + s->base.string() + ")");
+  const std::string combine =
+      string_field(file, "study.combine", study, "combine").value_or("product");
+  if (combine != "product" && combine != "zip")
+    throw study_error(file, "study.combine",
+                      "\"" + combine + "\": must be one of product | zip");
+  s->zip = combine == "zip";
+  if (const toml::node* set = study.get("set"))
+    s->fixed = strings_field(file, "study.set", *set, false);
+}
+
+StudyReportSpec read_report(const fs::path& file, const toml::table& r,
+                            const std::set<std::string>& axes) {
+  check_known(file, "report", r, {"x", "y", "group"}, "x, y, group");
+  StudyReportSpec out;
+  if (const toml::node* x = r.get("x"))
+    out.x = strings_field(file, "report.x", *x, true);
+  if (const toml::node* y = r.get("y"))
+    out.y = strings_field(file, "report.y", *y, false);
+  out.group = string_field(file, "report.group", r, "group").value_or("");
+  // x is an axis or a summary field (e.g. void_ratio_initial); the group
+  // is an axis.
+  if (!out.group.empty() && !axes.count(out.group))
+    throw study_error(file, "report.group",
+                      out.group + " is not an axis of the study");
+  if (!out.x.empty() && out.y.empty())
+    throw study_error(file, "report.y", "name at least one summary field");
+  return out;
+}
+
+// Slurm reads these into sweep.sbatch, which bash runs: anything but a
+// plain word (letters, digits and . _ : , + = @ % / -) could end the
+// #SBATCH line or reach the shell.
+std::string slurm_word(const fs::path& file, const std::string& field,
+                       const std::string& value, bool empty_allowed) {
+  const bool plain =
+      std::all_of(value.begin(), value.end(), [](unsigned char c) {
+        return std::isalnum(c) ||
+               std::string_view("._:,+=@%/-").find(static_cast<char>(c)) !=
+                   std::string_view::npos;
+      });
+  if (!plain || (value.empty() && !empty_allowed))
+    throw study_error(file, field,
+                      "\"" + value +
+                          "\": must be a plain word (letters, digits and "
+                          "._:,+=@%/-; no spaces, quotes, $, ` or ;)");
+  return value;
+}
+
+int slurm_count(const fs::path& file, const std::string& field,
+                const toml::table& t, std::string_view key, int fallback,
+                std::int64_t lo, std::int64_t hi, const std::string& rule) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return fallback;
+  if (!n->is_integer())
+    throw study_error(file, field,
+                      "must be an integer, got " + set_text_or_type(*n));
+  const std::int64_t v = **n->as_integer();
+  if (v < lo || v > hi)
+    throw study_error(file, field, std::to_string(v) + ": " + rule);
+  return static_cast<int>(v);
+}
+
+SlurmResources read_slurm(const fs::path& file, const toml::table& t) {
+  check_known(file, "slurm", t,
+              {"time", "mem", "partition", "cpus_per_task", "tasks"},
+              "time, mem, partition, cpus_per_task, tasks");
+  SlurmResources out;
+  if (auto v = string_field(file, "slurm.time", t, "time"))
+    out.time = slurm_word(file, "slurm.time", *v, false);
+  if (auto v = string_field(file, "slurm.mem", t, "mem"))
+    out.mem = slurm_word(file, "slurm.mem", *v, false);
+  if (auto v = string_field(file, "slurm.partition", t, "partition"))
+    out.partition = slurm_word(file, "slurm.partition", *v, true);
+  out.cpus_per_task =
+      slurm_count(file, "slurm.cpus_per_task", t, "cpus_per_task",
+                  out.cpus_per_task, 1, 4096, "must be in [1, 4096]");
+  out.tasks = slurm_count(file, "slurm.tasks", t, "tasks", out.tasks, 0,
+                          1000000, "must be in [0, 1000000] (0: one per case)");
+  return out;
+}
+
 }  // namespace
 
 std::string case_content_hash(const Case& c) {
@@ -142,47 +312,13 @@ Study load_study(const fs::path& file) {
   }
   Study s;
   s.file = file;
-  for (auto&& [k, v] : doc) {
-    static const std::set<std::string> tables = {"study", "axis", "report",
-                                                 "slurm"};
-    if (!tables.count(std::string(k.str())))
-      throw study_error(file, std::string(k.str()),
-                        "unknown table (study, axis, report, slurm)");
-  }
-  const auto* study = doc.get_as<toml::table>("study");
-  if (study == nullptr)
-    throw study_error(file, "study", "missing [study] table");
-  for (auto&& [k, v] : *study) {
-    static const std::set<std::string> known = {"base", "combine", "set"};
-    if (!known.count(std::string(k.str())))
-      throw study_error(file, "study." + std::string(k.str()),
-                        "unknown field (base, combine, set)");
-  }
-  const auto* base = study->get_as<std::string>("base");
-  if (base == nullptr)
-    throw study_error(file, "study.base", "missing (the base case file)");
-  s.base = file.parent_path() / **base;
-  if (!fs::exists(s.base))
-    throw study_error(
-        file, "study.base",
-        "\"" + **base + "\": no such file (" + s.base.string() + ")");
-  const std::string combine = study->get_as<std::string>("combine")
-                                  ? **study->get_as<std::string>("combine")
-                                  : "product";
-  if (combine != "product" && combine != "zip")
-    throw study_error(file, "study.combine",
-                      "\"" + combine + "\": must be one of product | zip");
-  s.zip = combine == "zip";
-  if (const auto* set = study->get_as<toml::array>("set"))
-    for (const toml::node& n : *set) {
-      if (!n.is_string())
-        throw study_error(file, "study.set",
-                          "entries must be strings \"key.path=value\"");
-      s.fixed.push_back(**n.as_string());
-    }
-  if (const auto* axes = doc.get_as<toml::array>("axis")) {
+  check_tables(file, doc);
+  read_study_table(file, doc, &s);
+  if (const toml::node* axes = doc.get("axis")) {
+    if (!axes->is_array())
+      throw study_error(file, "axis", "use [[axis]] tables");
     int index = 0;
-    for (const toml::node& n : *axes) {
+    for (const toml::node& n : *axes->as_array()) {
       if (!n.is_table()) throw study_error(file, "axis", "use [[axis]] tables");
       s.axes.push_back(read_axis(file, *n.as_table(), index++));
     }
@@ -191,43 +327,10 @@ Study load_study(const fs::path& file) {
   for (const StudyAxis& a : s.axes)
     if (!keys.insert(a.key).second)
       throw study_error(file, "axis", a.key + " is given twice");
-  if (const auto* r = doc.get_as<toml::table>("report")) {
-    if (const auto* x = r->get_as<std::string>("x")) s.report.x = {**x};
-    if (const auto* xs = r->get_as<toml::array>("x"))
-      for (const toml::node& n : *xs)
-        if (n.is_string()) s.report.x.push_back(**n.as_string());
-    if (const auto* g = r->get_as<std::string>("group")) s.report.group = **g;
-    if (const auto* y = r->get_as<toml::array>("y"))
-      for (const toml::node& n : *y)
-        if (n.is_string()) s.report.y.push_back(**n.as_string());
-    // x is an axis or a summary field (e.g. void_ratio_initial); the
-    // group is an axis.
-    if (!s.report.group.empty() && !keys.count(s.report.group))
-      throw study_error(file, "report.group",
-                        s.report.group + " is not an axis of the study");
-    for (const auto& [k, v] : *r) {
-      static const std::set<std::string> known = {"x", "y", "group"};
-      if (!known.count(std::string(k.str())))
-        throw study_error(file, "report." + std::string(k.str()),
-                          "unknown field (x, y, group)");
-    }
-    if (!s.report.x.empty() && s.report.y.empty())
-      throw study_error(file, "report.y", "name at least one summary field");
-  }
-  if (const auto* sl = doc.get_as<toml::table>("slurm")) {
-    if (const auto* v = sl->get_as<std::string>("time")) s.slurm.time = **v;
-    if (const auto* v = sl->get_as<std::string>("mem")) s.slurm.mem = **v;
-    if (const auto* v = sl->get_as<std::string>("partition"))
-      s.slurm.partition = **v;
-    if (const auto* v = sl->get_as<std::int64_t>("cpus_per_task"))
-      s.slurm.cpus_per_task = static_cast<int>(**v);
-    if (const auto* v = sl->get_as<std::int64_t>("tasks"))
-      s.slurm.tasks = static_cast<int>(**v);
-    if (s.slurm.cpus_per_task < 1)
-      throw study_error(file, "slurm.cpus_per_task", "must be >= 1");
-    if (s.slurm.tasks < 0)
-      throw study_error(file, "slurm.tasks", "must be >= 0 (0: one per case)");
-  }
+  if (const toml::node* r = doc.get("report"))
+    s.report = read_report(file, table_of(file, "report", *r), keys);
+  if (const toml::node* sl = doc.get("slurm"))
+    s.slurm = read_slurm(file, table_of(file, "slurm", *sl));
 
   // Expansion: product (first axis slowest) or zip.
   std::vector<std::vector<std::size_t>> points;
