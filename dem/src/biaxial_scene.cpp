@@ -72,9 +72,12 @@ bool BiaxialSceneOptions::validate(Invalid* why) const {
   if (!in(b.servo_velocity, 0.0, 0.1) || b.servo_velocity == 0.0)
     return refuse(why, "biaxial.servo_velocity", b.servo_velocity,
                   "must be in (0, 0.1] m/s");
-  if (!in(b.servo_gain, 0.0, 100.0) || b.servo_gain == 0.0)
+  // A gain under 1e-3 moves the platen less than a thousandth of its cap
+  // per unit stress error: confinement would not settle within its step
+  // cap (and below ~1e-38 the float product is 0).
+  if (!in(b.servo_gain, 1e-3, 100.0))
     return refuse(why, "biaxial.servo_gain", b.servo_gain,
-                  "must be in (0, 100]");
+                  "must be in [1e-3, 100]");
   if (!in(b.confinement_tolerance, 0.0, 0.5) || b.confinement_tolerance == 0.0)
     return refuse(why, "biaxial.confinement_tolerance", b.confinement_tolerance,
                   "must be in (0, 0.5]");
@@ -89,6 +92,17 @@ bool BiaxialSceneOptions::validate(Invalid* why) const {
                   "must be >= 1");
   if (!validate_scene_groups(particles, packing, dem, ramp, seed, why))
     return false;
+  // Shearing to the protocol's strain must fit in the step cap, so a
+  // platen speed (or step) too small to get there is refused up front.
+  if (!(biaxial_shear_steps(*this) <= static_cast<double>(limits.max_steps)))
+    return refuse(why,
+                  b.platen_velocity > 0 ? "biaxial.platen_velocity" : "dem.dt",
+                  b.platen_velocity > 0 ? b.platen_velocity : dem.dt,
+                  "shearing to the protocol's strain needs " +
+                      invalid_value_text(biaxial_shear_steps(*this)) +
+                      " steps of dem.dt at the platen speed, more than the "
+                      "cap limits.max_steps = " +
+                      std::to_string(limits.max_steps));
   if (!in(output.interval, 0.0, 1.0))
     return refuse(why, "output.interval", output.interval,
                   "must be in [0, 1] (0: automatic)");
@@ -98,6 +112,17 @@ bool BiaxialSceneOptions::validate(Invalid* why) const {
     return refuse(why, "limits.max_seconds", limits.max_seconds,
                   "must be >= 0 (0 = no limit)");
   return true;
+}
+
+double biaxial_shear_steps(const BiaxialSceneOptions& o) {
+  const BiaxialSceneOptions::Biaxial& b = o.biaxial;
+  // The small-strain run stops near twice its deviatoric limit in axial
+  // strain; the sample is about 2 W high.
+  const double strain = b.protocol == BiaxialProtocol::kStrength
+                            ? b.axial_strain_limit
+                            : 2.0 * b.deviatoric_strain_limit;
+  const double H = 2.0 * b.width_particles * o.particles.size;
+  return strain * H / (o.shear_velocity() * o.dem.dt);
 }
 
 int biaxial_deposit_count(const BiaxialSceneOptions& o, double d,

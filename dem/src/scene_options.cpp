@@ -39,15 +39,21 @@ bool validate_scene_groups(const SceneParticles& particles,
                   "must be in [1, 10]");
   if (p.vertices < 3 || p.vertices > 64)
     return refuse(why, "particles.vertices", p.vertices, "must be in [3, 64]");
-  if (!in(p.density, 0.0, 1e6) || p.density == 0.0)
+  // Box2D keeps masses in floats: a density that rounds to a denormal or
+  // to 0 gives massless bodies and NaN forces. 1 kg/m3 is below any
+  // granular solid (polystyrene beads are ~15).
+  if (!in(p.density, 1.0, 1e6))
     return refuse(why, "particles.density", p.density,
-                  "must be in (0, 1e6] kg/m3");
+                  "must be in [1, 1e6] kg/m3");
   if (!in(p.friction, 0.0, 2.0))
     return refuse(why, "particles.friction", p.friction, "must be in [0, 2]");
   if (!in(packing.skin, 0.0, 0.05))
     return refuse(why, "packing.skin", packing.skin, "must be in [0, 0.05] m");
-  if (!in(dem.dt, 0.0, 0.1) || dem.dt == 0.0)
-    return refuse(why, "dem.dt", dem.dt, "must be in (0, 0.1] s");
+  // Box2D steps in floats, where a step below ~1e-38 s is 0 and the run
+  // would go to its step cap without moving; 1e-5 s is 1/1667 of Li's
+  // (2020, ch. 5) 1/60 s, finer than any step that changes a result.
+  if (!in(dem.dt, 1e-5, 0.1))
+    return refuse(why, "dem.dt", dem.dt, "must be in [1e-5, 0.1] s");
   if (dem.velocity_iterations < 1 || dem.velocity_iterations > 1000)
     return refuse(why, "dem.velocity_iterations", dem.velocity_iterations,
                   "must be in [1, 1000]");

@@ -63,8 +63,10 @@ bool WallSceneOptions::validate(Invalid* why) const {
     return refuse(why, "wall.friction", w.friction, "must be in [0, 1]");
   if (!in(w.velocity, 0.0, 0.1) || w.velocity == 0.0)
     return refuse(why, "wall.velocity", w.velocity, "must be in (0, 0.1] m/s");
-  if (!in(w.travel, 0.0, 1.0) || w.travel == 0.0)
-    return refuse(why, "wall.travel", w.travel, "must be in (0, 1]");
+  // A travel below 1e-5 of the width is no test: at the smallest backfill
+  // it moves the wall less than Box2D's 0.005 m linear slop.
+  if (!in(w.travel, 1e-5, 1.0))
+    return refuse(why, "wall.travel", w.travel, "must be in [1e-5, 1]");
   if (!in(stop.window, 0.0, 1.0) || stop.window == 0.0)
     return refuse(why, "wall.settle_window", stop.window,
                   "must be in (0, 1] (d/H)");
@@ -73,6 +75,23 @@ bool WallSceneOptions::validate(Invalid* why) const {
                   "must be in (0, 1]");
   if (!validate_scene_groups(particles, packing, dem, ramp, seed, why))
     return false;
+  // The wall must cover its travel within the step cap: a speed (or step)
+  // so small that it cannot is refused here rather than found hours later
+  // as kStepLimit.
+  if (!wall_travel_fits(*this))
+    return refuse(
+        why, "wall.velocity", w.velocity,
+        "the travel (wall.travel x W = " +
+            invalid_value_text(wall_travel_steps(*this) * w.velocity * dem.dt) +
+            " m) needs " + invalid_value_text(wall_travel_steps(*this)) +
+            " steps of dem.dt at this speed, more than the cap "
+            "limits.max_steps = " +
+            std::to_string(limits.max_steps));
+  if (output.snapshots.size() > kMaxSnapshots)
+    return refuse(why, "output.snapshots",
+                  static_cast<double>(output.snapshots.size()),
+                  "at most " + std::to_string(kMaxSnapshots) +
+                      " entries (each is a copy of the assembly)");
   if (!in(output.interval, 0.0, 1.0) || output.interval == 0.0)
     return refuse(why, "output.interval", output.interval, "must be in (0, 1]");
   // A snapshot past the run's reach (travel x width / H) is never taken, so
@@ -89,6 +108,16 @@ bool WallSceneOptions::validate(Invalid* why) const {
     return refuse(why, "limits.max_seconds", limits.max_seconds,
                   "must be >= 0 (0 = no limit)");
   return true;
+}
+
+double wall_travel_steps(const WallSceneOptions& o) {
+  const double W =
+      o.wall.width_ratio * o.wall.height_particles * o.particles.size;
+  return o.wall.travel * W / (o.wall.velocity * o.dem.dt);
+}
+
+bool wall_travel_fits(const WallSceneOptions& o) {
+  return wall_travel_steps(o) <= static_cast<double>(o.limits.max_steps);
 }
 
 int wall_deposit_count(const WallSceneOptions& options, double d,

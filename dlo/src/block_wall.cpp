@@ -18,8 +18,10 @@ bool BlockWallOptions::validate(Invalid* why) const {
     return refuse(why, "condition", condition, "must be A or B");
   if (!is_coefficient(friction))
     return refuse(why, "friction", friction, "must be finite and >= 0");
-  if (!is_coefficient(cohesion))
-    return refuse(why, "cohesion", cohesion, "must be finite and >= 0");
+  // 1e9 Pa, as the continuum's bound (WallOptions): larger loads only
+  // overflow the LP's costs.
+  if (!(is_coefficient(cohesion) && cohesion <= 1e9))
+    return refuse(why, "cohesion", cohesion, "must be in [0, 1e9] Pa");
   if (!is_coefficient(wall_friction))
     return refuse(why, "wall_friction", wall_friction,
                   "must be finite and >= 0");
@@ -31,8 +33,8 @@ bool BlockWallOptions::validate(Invalid* why) const {
     return refuse(why, "unit_weight", unit_weight, "must be finite and > 0");
   if (!std::isfinite(raise))
     return refuse(why, "raise", raise, "must be finite");
-  if (!is_coefficient(surcharge))
-    return refuse(why, "surcharge", surcharge, "must be finite and >= 0");
+  if (!(is_coefficient(surcharge) && surcharge <= 1e9))
+    return refuse(why, "surcharge", surcharge, "must be in [0, 1e9] Pa");
   return true;
 }
 

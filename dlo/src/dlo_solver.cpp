@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "rampart/dlo/dlo.hpp"
 
@@ -9,6 +10,11 @@ namespace rampart::dlo {
 
 bool DloOptions::validate(Invalid* why) const {
   if (nodes < 4) return refuse(why, "nodes", nodes, "must be at least 4");
+  // 12 times the accurate preset's 8000: beyond it the potential lines
+  // (growing with the square of the nodes) outgrow any machine's memory.
+  if (nodes > kMaxNodes)
+    return refuse(why, "nodes", nodes,
+                  "must be at most " + std::to_string(kMaxNodes));
   if (!(spacing >= 0.0) || !std::isfinite(spacing))
     return refuse(why, "spacing", spacing, "must be >= 0 (0: from nodes)");
   if (!(grading >= 1.0 && grading <= 4.0))

@@ -70,22 +70,30 @@ bool WallOptions::validate(Invalid* why) const {
   if (!(wall_friction_deg <= phi))
     return refuse(why, "delta", wall_friction_deg,
                   "must not exceed phi = " + invalid_value_text(phi));
-  if (!(height > 0.0) || !finite(height))
-    return refuse(why, "height", height, "must be > 0");
-  if (!(width > 0.0) || !finite(width))
-    return refuse(why, "width", width, "must be > 0");
+  // A millimetre to 100 km: beyond either end the lattice's coordinates
+  // and the LP's costs (gamma H^2) leave the range the solvers resolve.
+  if (!(height >= kMinHeight && height <= kMaxHeight))
+    return refuse(why, "height", height, "must be in [0.001, 1e5] m");
+  // Narrower than H / 100 the lattice gets one column of cells and H /
+  // spacing rows, so the node count no longer follows `nodes`.
+  if (!(width >= kMinWidthRatio * height) || !finite(width))
+    return refuse(why, "width", width,
+                  "must be >= height / 100 = " +
+                      invalid_value_text(kMinWidthRatio * height) + " m");
   if (condition != 'A' && condition != 'B')
     return refuse(why, "condition", condition, "must be A or B");
   if (condition == 'B' && (!(raise > 0.0) || !finite(raise)))
     return refuse(why, "raise", raise, "must be > 0");
-  if (!(soil.unit_weight > 0.0) || !finite(soil.unit_weight))
-    return refuse(why, "gamma", soil.unit_weight, "must be > 0");
-  if (!(soil.cohesion >= 0.0))
-    return refuse(why, "cohesion", soil.cohesion, "must be >= 0");
+  // 1e6 N/m3 is 30 times the densest rock; 1e9 Pa a thousand times a
+  // stiff clay's strength: larger values only overflow the LP's costs.
+  if (!(soil.unit_weight > 0.0 && soil.unit_weight <= kMaxUnitWeight))
+    return refuse(why, "gamma", soil.unit_weight, "must be in (0, 1e6] N/m3");
+  if (!(soil.cohesion >= 0.0 && soil.cohesion <= kMaxStress))
+    return refuse(why, "cohesion", soil.cohesion, "must be in [0, 1e9] Pa");
   if (base_friction_deg >= 90.0)
     return refuse(why, "base_phi", base_friction_deg, "must be < 90");
-  if (!(surcharge >= 0.0))
-    return refuse(why, "surcharge", surcharge, "must be >= 0");
+  if (!(surcharge >= 0.0 && surcharge <= kMaxStress))
+    return refuse(why, "surcharge", surcharge, "must be in [0, 1e9] Pa");
   return true;
 }
 

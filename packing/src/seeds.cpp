@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "rampart/base/angles.hpp"
 #include "random.hpp"
@@ -38,6 +39,11 @@ const char* seed_kind_name(SeedKind kind) {
 
 bool SeedOptions::validate(Invalid* why) const {
   if (count < 1) return refuse(why, "count", count, "must be at least 1");
+  // A million cells is a backfill of a thousand particles a side, far
+  // past any wall or biaxial sample; more would only exhaust memory.
+  if (count > kMaxSeedCount)
+    return refuse(why, "count", count,
+                  "must be at most " + std::to_string(kMaxSeedCount));
   if (!(jitter >= 0.0 && jitter <= 1.0))
     return refuse(why, "jitter", jitter, "must be in [0, 1]");
   if (!std::isfinite(angle_deg)) return refuse(why, "angle", "must be finite");

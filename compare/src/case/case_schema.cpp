@@ -17,6 +17,44 @@ namespace {
 // The largest value an int module field holds (counts fed to `int`s).
 constexpr double kIntMax = 2147483647.0;
 
+// The DEM scenes' step cap (dem::SceneLimits::max_steps) and the steps
+// each motion takes, as dem::wall_travel_steps and
+// dem::biaxial_shear_steps count them, so that a case the scene would
+// refuse is refused here under the same key.
+constexpr double kMaxSceneSteps = 1e7;
+bool runs_wall(const Case& c) {
+  const std::string kind = c.get_string("scene.kind");
+  return kind == "wall" || kind == "compare";
+}
+bool runs_biaxial(const Case& c) {
+  const std::string kind = c.get_string("scene.kind");
+  return kind == "biaxial" ||
+         (kind == "compare" && c.get_string("compare.phi_source") == "biaxial");
+}
+double wall_travel_steps(const Case& c) {
+  // W = width_ratio x H for width_from = ratio; a mechanism-sized box is
+  // at most 100 H (the scene's widest), checked by the scene itself.
+  const double ratio = c.get_string("wall.width_from") == "ratio"
+                           ? c.get_double("wall.width_ratio")
+                           : 0.0;
+  const double W = ratio *
+                   static_cast<double>(c.get_int("wall.height_particles")) *
+                   c.get_double("particles.size");
+  return c.get_double("wall.travel") * W /
+         (c.get_double("wall.velocity") * c.get_double("dem.dt"));
+}
+double biaxial_shear_steps(const Case& c) {
+  const double strain =
+      c.get_string("biaxial.protocol") == "strength"
+          ? c.get_double("biaxial.axial_strain_limit")
+          : 2.0 * c.get_double("biaxial.deviatoric_strain_limit");
+  const double H = 2.0 *
+                   static_cast<double>(c.get_int("biaxial.width_particles")) *
+                   c.get_double("particles.size");
+  return strain * H /
+         (c.get_double("biaxial.platen_velocity") * c.get_double("dem.dt"));
+}
+
 // Rule builders, so each schema row stays one readable line.
 Bound closed(double v) { return {v, true}; }
 Bound open(double v) { return {v, false}; }
@@ -67,7 +105,7 @@ std::vector<FieldSpec> build_schema() {
     real("particles.size_max", 1.0, in(0.01, 100), "m; > size makes a uniform size range (polysized)"),
     real("particles.aspect_ratio", 1.0, in(1, 10), "-; elongation (length / width), 1 = isotropic"),
     integer("particles.vertices", 12, in(3, 64), "-; vertex count for ngon / dodecagon"),
-    real("particles.density", 2660.0, range(open(0), closed(1e6)), "kg/m3"),
+    real("particles.density", 2660.0, in(1, 1e6), "kg/m3"),
     real("particles.friction", 0.4663, in(0, 1), "-; inter-particle friction coefficient during testing"),
 
     text("packing.method", "deposition", one_of({"deposition", "in_situ"}), "how a voronoi / in-situ backfill is placed"),
@@ -75,9 +113,9 @@ std::vector<FieldSpec> build_schema() {
     real("packing.chamfer", 0.0, range(closed(0), open(0.5)), "-; corner cut as a fraction of each edge"),
     real("packing.skin", 0.001, in(0, 0.05), "m; inset of each cell (gap between neighbours)"),
     real("packing.min_edge", 0.0, at_least(0), "m; tessellation edges shorter than this collapse (0.003 keeps Box2D's 0.0025 m weld away)"),
-    real("packing.width", 20.0, above(0), "m; tessellation domain width (pack scene)"),
-    real("packing.height", 20.0, above(0), "m; tessellation domain height (pack scene)"),
-    integer("packing.count", 400, in(1, kIntMax), "-; number of seeds / cells"),
+    real("packing.width", 20.0, in(1e-3, 1e6), "m; tessellation domain width (pack scene)"),
+    real("packing.height", 20.0, in(1e-3, 1e6), "m; tessellation domain height (pack scene)"),
+    integer("packing.count", 400, in(1, 1e6), "-; number of seeds / cells"),
     real("packing.angle", 60.0, in(-180, 180), "deg; rotation of the rotated-grid seeds"),
     real("packing.jitter", 1.0, in(0, 1), "-; fraction of a grid block a grid seed may wander"),
     text("packing.imc.target", "none", one_of({"none", "area", "circularity"}), "descriptor the IMC fits to a normal distribution"),
@@ -89,7 +127,7 @@ std::vector<FieldSpec> build_schema() {
     real("packing.imc.tolerance", 0.0, at_least(0), "-; stop once the discrepancy drops to it"),
 
     text("dem.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets dt and the iterations the case leaves out (fast 1/30 s, 4, 2; balanced 1/60 s, 8, 3; accurate 1/120 s, 16, 6)"),
-    real("dem.dt", 0.0166667, range(open(0), closed(0.1)), "s; time step"),
+    real("dem.dt", 0.0166667, in(1e-5, 0.1), "s; time step"),
     integer("dem.velocity_iterations", 8, in(1, 1000), "-; Box2D velocity iterations per step"),
     integer("dem.position_iterations", 3, in(1, 1000), "-; Box2D position iterations per step"),
     real("dem.gravity", 0.1, range(open(0), closed(100)), "m/s2; deposition gravity"),
@@ -104,7 +142,7 @@ std::vector<FieldSpec> build_schema() {
     real("wall.width_ratio", 4.0, in(0.5, 100), "-; backfill width / height"),
     real("wall.friction", 0.0, in(0, 1), "-; wall's local friction coefficient tan(delta_w)"),
     real("wall.velocity", 0.006, range(open(0), closed(0.1)), "m/s; wall speed"),
-    real("wall.travel", 0.25, range(open(0), closed(1)), "-; wall travel as a fraction of the backfill width"),
+    real("wall.travel", 0.25, in(1e-5, 1), "-; wall travel as a fraction of the backfill width (travel x W / (velocity x dt) steps, at most 10^7)"),
     text("wall.stop", "travel", one_of({"travel", "settled"}), "travel: the wall moves the whole travel; settled: it stops once K has settled (three windows after the peak agree within settle_tolerance; travel is the cap)"),
     real("wall.settle_window", 0.05, range(open(0), closed(1)), "d/H; width of each of the three windows of the settle rule"),
     real("wall.settle_tolerance", 0.1, range(open(0), closed(1)), "-; the three windows' mean K may differ by this fraction of their mean"),
@@ -117,32 +155,32 @@ std::vector<FieldSpec> build_schema() {
     real("biaxial.deviatoric_strain_limit", 2e-5, range(open(0), closed(0.1)), "-; small-strain stop, (e1 - e3) / 2 (0.002 %)"),
     real("biaxial.platen_friction", 0.4663, in(0, 2), "-; friction of both platens"),
     real("biaxial.rays_per_particle", 3.0, in(0.5, 20), "-; membrane rays per particle size of height"),
-    real("biaxial.servo_gain", 1.0, range(open(0), closed(100)), "-; platen speed / cap per relative stress error"),
+    real("biaxial.servo_gain", 1.0, in(1e-3, 100), "-; platen speed / cap per relative stress error"),
     integer("biaxial.servo_window", 30, in(1, 100000), "steps; the servo acts on the platen stress averaged over them"),
     real("biaxial.confinement_tolerance", 0.01, range(open(0), closed(0.5)), "-; relative; confinement ends once the stress holds within it"),
 
     text("dlo.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset: sets nodes and adaptive where the case leaves them out (fast 500, balanced 2000, accurate 8000 nodes; adaptive)"),
-    integer("dlo.nodes", 2000, in(4, kIntMax), "-; target number of nodes"),
+    integer("dlo.nodes", 2000, in(4, 1e5), "-; target number of nodes"),
     text("dlo.solver", "ipm", one_of({"ipm", "glpk", "ipopt"}), "LP solver"),
     boolean("dlo.adaptive", true, "add candidate lines and re-solve"),
     real("dlo.tolerance", 1e-9, range(open(0), open(1e-3)), "-; relative LP tolerance and pricing threshold of the adaptive rounds"),
     real("dlo.time_limit", 0.0, at_least(0), "s; wall-clock limit of each LP solve, 0: none (a run past it fails, exit 3)"),
     real("dlo.phi", 30.0, range(open(0), open(90)), "deg; soil friction angle of the continuum"),
-    real("dlo.cohesion", 0.0, at_least(0), "Pa; soil cohesion"),
-    real("dlo.gamma", 18000.0, above(0), "N/m3; soil unit weight (K does not depend on it)"),
+    real("dlo.cohesion", 0.0, in(0, 1e9), "Pa; soil cohesion"),
+    real("dlo.gamma", 18000.0, range(open(0), closed(1e6)), "N/m3; soil unit weight (K does not depend on it)"),
     real("dlo.delta", 0.0, range(closed(0), open(90)), "deg; wall interface friction angle, <= phi"),
     real("dlo.base_phi", -1.0, below(90), "deg; base interface friction, < 0: phi"),
-    real("dlo.height", 0.0, at_least(0), "m; retained height, 0: wall.height_particles x particles.size"),
-    real("dlo.width", 0.0, at_least(0), "m; backfill width, 0: from dlo.width_from"),
+    real("dlo.height", 0.0, in(0, 1e5), "m; retained height (at least 0.001), 0: wall.height_particles x particles.size"),
+    real("dlo.width", 0.0, at_least(0), "m; backfill width (at least dlo.height / 100), 0: from dlo.width_from"),
     text("dlo.width_from", "ratio", one_of({"ratio", "mechanism"}), "with dlo.width = 0: ratio: wall.width_ratio x height; mechanism: the reach of Coulomb's critical plane at dlo.phi and dlo.delta, plus width_margin (nodes only where a mechanism can go)"),
     real("dlo.width_margin", 0.25, in(0, 10), "-; fraction of the Coulomb wedge's reach added beyond it (width_from = mechanism)"),
     real("dlo.raise", 0.0, at_least(0), "m; condition B wall base above the base, 0: 5 x particles.size"),
-    real("dlo.surcharge", 0.0, at_least(0), "Pa; uniform load on the backfill surface"),
+    real("dlo.surcharge", 0.0, in(0, 1e9), "Pa; uniform load on the backfill surface"),
 
     text("blocks.packing", "", any(), "path of a packing.json (cells and contacts); empty: the case's own in-situ wall packing"),
-    real("blocks.cohesion", 0.0, at_least(0), "Pa; cohesion of the block interfaces"),
+    real("blocks.cohesion", 0.0, in(0, 1e9), "Pa; cohesion of the block interfaces"),
     real("blocks.base_friction", -1.0, below(10), "-; friction coefficient of the base and the condition B edge, < 0: particles.friction"),
-    real("blocks.surcharge", 0.0, at_least(0), "Pa; load on the blocks' top edges"),
+    real("blocks.surcharge", 0.0, in(0, 1e9), "Pa; load on the blocks' top edges"),
 
     real("footing.breadth", 2.0, above(0), "m; full width of the strip footing (scene dlo-footing; the DLO models half of it)"),
     real("footing.depth", 2.0, above(0), "m; depth of the soil block under the footing"),
@@ -154,12 +192,12 @@ std::vector<FieldSpec> build_schema() {
 
     text("compare.phi_source", "biaxial", one_of({"biaxial", "value"}), "where the friction angle for theory comes from"),
     real("compare.phi", 30.0, range(open(0), open(90)), "deg; used when phi_source = \"value\""),
-    integer("compare.seeds", 1, at_least(1), "-; independent DEM backfills"),
+    integer("compare.seeds", 1, in(1, 1000), "-; independent DEM backfills (seeds x friction-series configurations at most 10000)"),
     reals("compare.wall_frictions", {}, in(0, 1), "-; further tan(delta_w) of the K - tan(delta) series (DEM seeds and DLO at phi_crit each); wall.friction is always in it"),
     text("compare.conditions", "wall", one_of({"wall", "both"}), "wall: the series in wall.condition only; both: in conditions A and B"),
 
     real("output.interval", 0.001, range(open(0), closed(1)), "d/H (wall) or axial strain (biaxial) between series rows"),
-    reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H (wall) or axial strain (biaxial) of each snapshot"),
+    reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H (wall) or axial strain (biaxial) of each snapshot, at most 200 entries"),
     real("output.void_ratio_cell", 2.0, in(0.25, 100), "particle sizes; side of the local void-ratio grid cells of a wall snapshot"),
   };
 }
@@ -170,6 +208,22 @@ std::vector<CrossFieldRule> build_cross_rules() {
        return c.get_double("particles.size_max") >= c.get_double("particles.size"); }},
     {"particles.vertices", "must be 12 when particles.shape = \"dodecagon\"", [](const Case& c) {
        return c.get_string("particles.shape") != "dodecagon" || c.get_int("particles.vertices") == 12; }},
+    {"wall.velocity", "with wall.travel, dem.dt and the wall's size: the travel must take at most 10^7 steps (limits.max_steps)", [](const Case& c) {
+       return !runs_wall(c) || wall_travel_steps(c) <= kMaxSceneSteps; }},
+    {"biaxial.platen_velocity", "with dem.dt and the sample's size: shearing must take at most 10^7 steps (limits.max_steps)", [](const Case& c) {
+       return !runs_biaxial(c) || biaxial_shear_steps(c) <= kMaxSceneSteps; }},
+    {"dlo.height", "must be 0 (from the wall) or at least 0.001 m", [](const Case& c) {
+       const double h = c.get_double("dlo.height");
+       return h == 0 || h >= 1e-3; }},
+    {"dlo.width", "must be 0 (from dlo.width_from) or at least dlo.height / 100", [](const Case& c) {
+       const double w = c.get_double("dlo.width");
+       return w == 0 || w >= 0.01 * c.get_double("dlo.height"); }},
+    {"output.snapshots", "at most 200 entries (each is a copy of the assembly)", [](const Case& c) {
+       return c.get_doubles("output.snapshots").size() <= 200; }},
+    {"compare.seeds", "compare.seeds x the friction series' configurations (1 + compare.wall_frictions, twice with conditions = \"both\") must be at most 10000 DEM runs", [](const Case& c) {
+       const double configs = (1.0 + static_cast<double>(c.get_doubles("compare.wall_frictions").size())) *
+                              (c.get_string("compare.conditions") == "both" ? 2.0 : 1.0);
+       return static_cast<double>(c.get_int("compare.seeds")) * configs <= 10000; }},
     {"dlo.delta", "must not exceed dlo.phi", [](const Case& c) {
        return c.get_double("dlo.delta") <= c.get_double("dlo.phi"); }},
     {"packing.imc.sd", "must be > 0 when packing.imc.target is not \"none\"", [](const Case& c) {

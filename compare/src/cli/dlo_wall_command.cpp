@@ -16,12 +16,26 @@ struct DloWallArgs {
   bool json = false;
 };
 
+// The case file's 0 ("from the wall") is no value to type: on the command
+// line a height or width must be a length.
+void require_length(const CaseOptionValues& options, std::string_view option,
+                    std::string_view key) {
+  const CaseOptionValues::Slot* s = options.find(option);
+  if (s == nullptr || !s->real || *s->real > 0) return;
+  throw compare::InputError(
+      Invalid{std::string(key), invalid_value_text(*s->real),
+              "must be > 0 (" + std::string(option) + " has no default)"},
+      std::string(key));
+}
+
 compare::Case dlo_wall_case(const DloWallArgs& a) {
   CaseOptionValues options = a.options;
-  // No positive --width: 4 x --height, as the help says (the case's own
-  // default would be wall.width_ratio x height, written as 0).
+  require_length(options, "--height", "dlo.height");
+  require_length(options, "--width", "dlo.width");
+  // No --width: 4 x --height, as the help says (the case's own default
+  // would be wall.width_ratio x height, written as 0).
   std::optional<double>& width = options["--width"].real;
-  if (!(width.value_or(0.0) > 0)) width = 4.0 * *options["--height"].real;
+  if (!width) width = 4.0 * *options["--height"].real;
   compare::Case c;
   c.set("scene.kind", std::string("dlo-wall"));
   apply_case_options("dlo wall", options, &c);

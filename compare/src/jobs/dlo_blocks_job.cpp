@@ -4,6 +4,7 @@
 #include <string>
 
 #include "jobs/case_keys.hpp"
+#include "jobs/finite_summary.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
@@ -144,6 +145,7 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
   summary["packing"] = source;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
+  require_finite_summary(summary);
   prepare_output_dir(dir);
   write_resolved_case(dir, c);
   write_json_atomic(dir / "packing.json", packing::packing_to_json(pk));

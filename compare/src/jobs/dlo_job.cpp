@@ -6,6 +6,7 @@
 #include <string>
 
 #include "jobs/case_keys.hpp"
+#include "jobs/finite_summary.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/dlo/mechanism.hpp"
@@ -84,6 +85,7 @@ dlo::DloResult solve_or_throw(const dlo::Problem& p, const dlo::DloOptions& o,
 void write_outputs(const dlo::Problem& p, const dlo::DloResult& r,
                    const nlohmann::json& summary,
                    const std::filesystem::path& dir, const Case* resolved) {
+  require_finite_summary(summary);
   prepare_output_dir(dir);
   if (resolved) write_resolved_case(dir, *resolved);
   write_json_atomic(dir / "mechanism.json", dlo::mechanism_json(p, r));

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "jobs/case_keys.hpp"
@@ -38,6 +39,9 @@ void ProgressLine::start() { start_ = std::chrono::steady_clock::now(); }
 
 void ProgressLine::operator()(double fraction, long steps,
                               const std::string& detail) {
+  // A fraction past 1, infinite or NaN (a travel too short to divide by)
+  // counts as done: the 10 % step below must always get past it.
+  fraction = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : 1.0;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
           .count();
@@ -55,7 +59,7 @@ void ProgressLine::operator()(double fraction, long steps,
     std::fprintf(
         stderr, "rampart: %s %3.0f %%  %s  %.2f ms/step  %.0f s left\n",
         scene_.c_str(), 100 * fraction, detail.c_str(), ms_per_step, left);
-    while (next_ <= fraction) next_ += 0.1;
+    next_ = 0.1 * (std::floor(fraction * 10 + 1e-9) + 1);
   }
 }
 

@@ -66,7 +66,7 @@ struct BiaxialSceneOptions {
     double platen_friction = 0.4663;        // both platens, [0, 2]
     double rays_per_particle = 3.0;         // rho_ray, [0.5, 20]
     double servo_velocity = 0.01;           // m/s cap, (0, 0.1]
-    double servo_gain = 1.0;                // (0, 100]
+    double servo_gain = 1.0;                // [1e-3, 100]
     long servo_window = 30;  // steps the measured stress is averaged over
     double confinement_tolerance = 0.01;  // relative, (0, 0.5]
     long confinement_hold = 100;          // steps within tolerance, >= 1
@@ -105,6 +105,12 @@ using BiaxialBackfill = SceneBackfill;
 // Particles of mean size d and mean area to deposit for the sample (height
 // 2 Wc plus 1.5 d, solid fraction 0.8, +5 %), and the in-situ domain
 // (Wc x 2 Wc).
+// The solver steps shearing takes: the protocol's axial strain (about
+// twice the deviatoric limit for small strain) of a sample 2 W high at
+// shear_velocity(), in steps of dem.dt; validate() refuses more than
+// limits.max_steps.
+double biaxial_shear_steps(const BiaxialSceneOptions& options);
+
 int biaxial_deposit_count(const BiaxialSceneOptions& o, double d,
                           double mean_area);
 packing::Rect biaxial_in_situ_domain(const BiaxialSceneOptions& o, double d);

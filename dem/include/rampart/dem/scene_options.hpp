@@ -18,7 +18,7 @@ struct SceneParticles {
   double size_max = 1.0;      // m; > size: uniform size range
   double aspect_ratio = 1.0;  // >= 1
   int vertices = 12;          // dodecagon / ngon, [3, 64]
-  double density = 2660.0;    // kg/m3, > 0
+  double density = 2660.0;    // kg/m3, [1, 1e6]
   double friction = 0.4663;   // inter-particle during testing, [0, 2]
 };
 
@@ -35,7 +35,7 @@ struct RampOptions {
 };
 
 struct SceneDem {
-  double dt = 1.0 / 60.0;              // s; (0, 0.1]
+  double dt = 1.0 / 60.0;              // s; [1e-5, 0.1]
   int velocity_iterations = 8;         // [1, 1000]
   int position_iterations = 3;         // [1, 1000]
   double gravity = 0.1;                // m/s2 during deposition, > 0

@@ -18,6 +18,7 @@
 // measured before it stopped; a blow-up should make a CLI exit with 3.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -54,8 +55,9 @@ struct WallSceneOptions {
     double height_particles = 20;  // retained height in particle sizes, >= 2
     double width_ratio = 4.0;      // W / H; 4 passive, 1.5 active; >= 0.5
     double friction = 0.0;         // tan delta_w, [0, 1]
-    double velocity = 0.006;       // m/s, (0, 0.1]
-    double travel = 0.25;          // fraction of W; 0.25 passive, 0.002 active
+    double velocity = 0.006;       // m/s, (0, 0.1]; travel within max_steps
+    double travel =
+        0.25;  // fraction of W, [1e-5, 1]; 0.25 passive, 0.002 active
   } wall;
 
   // When the wall stops: after the whole travel, or as soon as K has
@@ -105,6 +107,17 @@ using WallBackfill = SceneBackfill;
 // scene deposits: the fill (wall base in B, retained height and the trim
 // allowance of 1.5 d) over the width W at an assumed solid fraction of
 // 0.8, plus 5 %.
+// At most this many output.snapshots (each is a full copy of the
+// assembly; a study of a run takes a few dozen).
+inline constexpr std::size_t kMaxSnapshots = 200;
+
+// The solver steps the wall's whole travel takes, travel x W / (velocity x
+// dt), W = width_ratio x height_particles x particles.size (a given
+// backfill's own size may differ a little; the bound is a guard, not a
+// forecast), and whether they fit in limits.max_steps.
+double wall_travel_steps(const WallSceneOptions& options);
+bool wall_travel_fits(const WallSceneOptions& options);
+
 int wall_deposit_count(const WallSceneOptions& options, double d,
                        double mean_area);
 // The domain an in-situ packing of cells of size d fills: W wide and

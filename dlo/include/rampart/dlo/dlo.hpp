@@ -30,8 +30,11 @@
 
 namespace rampart::dlo {
 
+// The most nodes a DLO may ask for (DloOptions::validate).
+inline constexpr int kMaxNodes = 100000;
+
 struct DloOptions {
-  int nodes = 2000;      // target node count, >= 4
+  int nodes = 2000;      // target node count, [4, kMaxNodes]
   double spacing = 0.0;  // m; > 0: lattice spacing instead of a node count
   double grading =
       1.0;  // >= 1: node columns graded towards the wall (left edge)

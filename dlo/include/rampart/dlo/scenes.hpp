@@ -10,12 +10,19 @@ namespace rampart::dlo {
 
 enum class WallMode { kPassive, kActive };
 
+// The bounds WallOptions::validate() states (problem.cpp says why).
+inline constexpr double kMinHeight = 1e-3;      // m
+inline constexpr double kMaxHeight = 1e5;       // m
+inline constexpr double kMinWidthRatio = 0.01;  // width / height
+inline constexpr double kMaxUnitWeight = 1e6;   // N/m3
+inline constexpr double kMaxStress = 1e9;       // Pa: cohesion, surcharge
+
 // A vertical wall on the left of a horizontal backfill (Li 2020, ch. 7).
 // Condition A: the wall stands on the base. Condition B: the wall's base is
 // `raise` above the base, with soil under it and a fixed edge below it.
 struct WallOptions {
-  double height = 20.0;  // m; retained height next to the wall
-  double width = 80.0;   // m; backfill width
+  double height = 20.0;  // m; retained height next to the wall, [1e-3, 1e5]
+  double width = 80.0;   // m; backfill width, >= height / 100
   char condition = 'A';  // 'A' | 'B'
   double raise = 5.0;    // m; condition B: wall base above the base
   WallMode mode = WallMode::kPassive;
@@ -23,7 +30,7 @@ struct WallOptions {
   double wall_friction_deg = 0.0;  // delta, deg, in [0, phi]
   double wall_adhesion = 0.0;      // Pa
   double base_friction_deg = -1;   // base interface; < 0: the soil's phi
-  double surcharge = 0.0;          // Pa on the backfill surface
+  double surcharge = 0.0;          // Pa on the backfill surface, [0, 1e9]
 
   bool validate(Invalid* why = nullptr) const;
 };

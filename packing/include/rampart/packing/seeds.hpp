@@ -16,9 +16,13 @@ enum class SeedKind { kUniform, kHalton, kGrid, kRotatedGrid };
 bool parse_seed_kind(const std::string& name, SeedKind* kind);
 const char* seed_kind_name(SeedKind kind);
 
+// The most seeds (cells) a packing may ask for (SeedOptions::validate).
+inline constexpr int kMaxSeedCount = 1000000;
+
 struct SeedOptions {
   SeedKind kind = SeedKind::kHalton;
-  int count = 400;          // requested seeds; grids give the nearest lattice
+  int count =
+      400;  // requested seeds, [1, kMaxSeedCount]; grids: the nearest lattice
   std::uint64_t seed = 1;   // random stream; every choice derives from it
   double angle_deg = 60.0;  // rotated grid: lattice rotation, deg
   double jitter = 1.0;  // grids: fraction of a block a seed may wander, [0, 1]

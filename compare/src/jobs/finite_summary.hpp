@@ -1,0 +1,33 @@
+// Private: a summary's numbers are results; one that came out NaN or
+// infinite (nlohmann::json would write it as null) is a failed solve, not
+// an answer. Explicit nulls ("not measured") are left alone.
+#pragma once
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "rampart/compare/core/output.hpp"
+
+namespace rampart::compare {
+
+// Throws Error(kSolveFailed) naming the first non-finite number of
+// `summary` by its path ("K", "mechanism.lambda", "rows[3]").
+inline void require_finite_summary(const nlohmann::json& summary,
+                                   const std::string& path = {}) {
+  if (summary.is_number_float()) {
+    if (!std::isfinite(summary.get<double>()))
+      throw Error(ExitCode::kSolveFailed,
+                  "the solve went non-finite: " + path + " = " +
+                      (std::isnan(summary.get<double>()) ? "nan" : "inf") +
+                      " in the summary");
+  } else if (summary.is_object()) {
+    for (const auto& [key, value] : summary.items())
+      require_finite_summary(value, path.empty() ? key : path + "." + key);
+  } else if (summary.is_array()) {
+    for (std::size_t i = 0; i < summary.size(); ++i)
+      require_finite_summary(summary[i], path + "[" + std::to_string(i) + "]");
+  }
+}
+
+}  // namespace rampart::compare
