@@ -247,3 +247,69 @@ TEST(Extremes, DemParticleExtremes) {
                         "particles.size_max=0.01",
                     {2}, "Box2D merges vertices");
 }
+
+// Values that cannot be represented where they go, counts past any real
+// use and lengths the command line cannot default: each is refused with
+// exit 2 naming the field before anything is computed (so each runs in
+// well under a second), never truncated, run to a step cap, looped on or
+// written as null.
+TEST(Extremes, UnrepresentableAndUnboundedInputsAreRefused) {
+  const std::string wall = "dem wall --case " +
+                           std::string(RAMPART_SOURCE_DIR) +
+                           "/cases/wall.toml --json ";
+  const std::string biaxial = "dem biaxial --case " +
+                              std::string(RAMPART_SOURCE_DIR) +
+                              "/cases/biaxial.toml --json ";
+  const std::string compare = "compare --case " +
+                              std::string(RAMPART_SOURCE_DIR) +
+                              "/cases/compare.toml ";
+  const std::string dlo =
+      "dlo wall --phi 30 --delta 0 --condition B --mode passive ";
+  std::string snaps = "[0.001";
+  for (int i = 1; i < 20000; ++i) snaps += ",0.001";
+  snaps += "]";
+  const struct {
+    std::string name, args, field;
+  } refused[] = {
+      {"dt_denormal", wall + "--set dem.dt=5e-324", "dem.dt"},
+      {"velocity_denormal", wall + "--set wall.velocity=5e-324",
+       "wall.velocity"},
+      {"travel_tiny", wall + "--set wall.travel=1e-300", "wall.travel"},
+      {"density_denormal", wall + "--set particles.density=5e-324",
+       "particles.density"},
+      {"snapshots_20000", wall + "--set output.snapshots=" + snaps,
+       "output.snapshots"},
+      {"platen_denormal", biaxial + "--set biaxial.platen_velocity=5e-324",
+       "biaxial.platen_velocity"},
+      {"servo_denormal", biaxial + "--set biaxial.servo_gain=5e-324",
+       "biaxial.servo_gain"},
+      {"seeds_wrap", compare + "--seeds 4294967295", "compare.seeds"},
+      {"seeds_1e9", compare + "--seeds 1000000000", "compare.seeds"},
+      {"seeds_x_series",
+       compare + "--seeds 1000 --set compare.wall_frictions=[0.1,0.2]",
+       "compare.seeds"},
+      {"pack_count_wrap", "pack --domain 20 20 --count 4294967396",
+       "packing.count"},
+      {"pack_count_1e9", "pack --domain 20 20 --count 1000000000",
+       "packing.count"},
+      {"pack_width_huge", "pack --domain 1e308 20 --count 400",
+       "packing.width"},
+      {"nodes_wrap", dlo + "--height 20 --nodes 4294967496", "--nodes"},
+      {"nodes_int_min", dlo + "--height 20 --nodes 2147483648", "--nodes"},
+      {"nodes_1e7", dlo + "--height 20 --nodes 10000000", "--nodes"},
+      {"width_tiny", dlo + "--height 20 --width 1e-6", "--width"},
+      {"width_negative", dlo + "--height 20 --width -5", "--width"},
+      {"width_zero", dlo + "--height 20 --width 0", "--width"},
+      {"height_zero", dlo + "--height 0", "--height"},
+      {"height_negative", dlo + "--height -1", "--height"},
+      {"height_tiny", dlo + "--height 1e-300", "--height"},
+      {"height_huge", dlo + "--height 1e308", "--height"},
+      {"gamma_huge", dlo + "--height 20 --gamma 1e308", "--gamma"},
+      {"surcharge_huge", dlo + "--height 20 --surcharge 1e308", "--surcharge"},
+      {"case_height_negative", wall + "--set dlo.height=-1", "dlo.height"},
+      {"blocks_surcharge_huge", wall + "--set blocks.surcharge=1e308",
+       "blocks.surcharge"},
+  };
+  for (const auto& r : refused)
+    (void)run_extreme("refused_" + r.name, r.args, {2}, r.field);
+}
