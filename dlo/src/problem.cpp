@@ -84,10 +84,11 @@ bool WallOptions::validate(Invalid* why) const {
     return refuse(why, "condition", condition, "must be A or B");
   if (condition == 'B' && (!(raise > 0.0) || !finite(raise)))
     return refuse(why, "raise", raise, "must be > 0");
-  // 1e6 N/m3 is 30 times the densest rock; 1e9 Pa a thousand times a
+  // 1e9 N/m3 is 3e4 times the densest rock (K does not depend on gamma,
+  // so scaled units are welcome); 1e9 Pa a thousand times a
   // stiff clay's strength: larger values only overflow the LP's costs.
   if (!(soil.unit_weight > 0.0 && soil.unit_weight <= kMaxUnitWeight))
-    return refuse(why, "gamma", soil.unit_weight, "must be in (0, 1e6] N/m3");
+    return refuse(why, "gamma", soil.unit_weight, "must be in (0, 1e9] N/m3");
   if (!(soil.cohesion >= 0.0 && soil.cohesion <= kMaxStress))
     return refuse(why, "cohesion", soil.cohesion, "must be in [0, 1e9] Pa");
   if (base_friction_deg >= 90.0)

@@ -286,7 +286,8 @@ TEST(Extremes, UnrepresentableAndUnboundedInputsAreRefused) {
       {"seeds_wrap", compare + "--seeds 4294967295", "compare.seeds"},
       {"seeds_1e9", compare + "--seeds 1000000000", "compare.seeds"},
       {"seeds_x_series",
-       compare + "--seeds 1000 --set compare.wall_frictions=[0.1,0.2]",
+       compare + "--seeds 1000 --set compare.conditions=both --set "
+                 "compare.wall_frictions=[0.1,0.2,0.3,0.4,0.5]",
        "compare.seeds"},
       {"pack_count_wrap", "pack --domain 20 20 --count 4294967396",
        "packing.count"},

@@ -31,6 +31,10 @@ bool runs_biaxial(const Case& c) {
   return kind == "biaxial" ||
          (kind == "compare" && c.get_string("compare.phi_source") == "biaxial");
 }
+bool runs_dlo_wall(const Case& c) {
+  const std::string kind = c.get_string("scene.kind");
+  return kind == "dlo-wall" || kind == "compare";
+}
 double wall_travel_steps(const Case& c) {
   // W = width_ratio x H for width_from = ratio; a mechanism-sized box is
   // at most 100 H (the scene's widest), checked by the scene itself.
@@ -166,8 +170,8 @@ std::vector<FieldSpec> build_schema() {
     real("dlo.tolerance", 1e-9, range(open(0), open(1e-3)), "-; relative LP tolerance and pricing threshold of the adaptive rounds"),
     real("dlo.time_limit", 0.0, at_least(0), "s; wall-clock limit of each LP solve, 0: none (a run past it fails, exit 3)"),
     real("dlo.phi", 30.0, range(open(0), open(90)), "deg; soil friction angle of the continuum"),
-    real("dlo.cohesion", 0.0, in(0, 1e9), "Pa; soil cohesion"),
-    real("dlo.gamma", 18000.0, range(open(0), closed(1e6)), "N/m3; soil unit weight (K does not depend on it)"),
+    real("dlo.cohesion", 0.0, at_least(0), "Pa; soil cohesion (a DLO wall: at most 1e9)"),
+    real("dlo.gamma", 18000.0, above(0), "N/m3; soil unit weight (K does not depend on it; a DLO wall: at most 1e9)"),
     real("dlo.delta", 0.0, range(closed(0), open(90)), "deg; wall interface friction angle, <= phi"),
     real("dlo.base_phi", -1.0, below(90), "deg; base interface friction, < 0: phi"),
     real("dlo.height", 0.0, in(0, 1e5), "m; retained height (at least 0.001), 0: wall.height_particles x particles.size"),
@@ -212,6 +216,12 @@ std::vector<CrossFieldRule> build_cross_rules() {
        return !runs_wall(c) || wall_travel_steps(c) <= kMaxSceneSteps; }},
     {"biaxial.platen_velocity", "with dem.dt and the sample's size: shearing must take at most 10^7 steps (limits.max_steps)", [](const Case& c) {
        return !runs_biaxial(c) || biaxial_shear_steps(c) <= kMaxSceneSteps; }},
+    // dlo::WallOptions' bounds on the soil, for the scenes that run a DLO
+    // wall (a case of another scene may carry any value it never uses).
+    {"dlo.gamma", "must be at most 1e9 N/m3", [](const Case& c) {
+       return !runs_dlo_wall(c) || c.get_double("dlo.gamma") <= 1e9; }},
+    {"dlo.cohesion", "must be at most 1e9 Pa", [](const Case& c) {
+       return !runs_dlo_wall(c) || c.get_double("dlo.cohesion") <= 1e9; }},
     {"dlo.height", "must be 0 (from the wall) or at least 0.001 m", [](const Case& c) {
        const double h = c.get_double("dlo.height");
        return h == 0 || h >= 1e-3; }},

@@ -14,7 +14,7 @@ enum class WallMode { kPassive, kActive };
 inline constexpr double kMinHeight = 1e-3;      // m
 inline constexpr double kMaxHeight = 1e5;       // m
 inline constexpr double kMinWidthRatio = 0.01;  // width / height
-inline constexpr double kMaxUnitWeight = 1e6;   // N/m3
+inline constexpr double kMaxUnitWeight = 1e9;   // N/m3
 inline constexpr double kMaxStress = 1e9;       // Pa: cohesion, surcharge
 
 // A vertical wall on the left of a horizontal backfill (Li 2020, ch. 7).
