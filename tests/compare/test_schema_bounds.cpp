@@ -217,8 +217,10 @@ const std::map<std::string, std::vector<std::string>> kFeeds = {
 const std::map<std::string, std::string> kNotOptions = {
     {"packing.chamfer", "packing::chamfer() checks it on the cells themselves"},
     {"packing.min_edge", "packing::tessellate() checks it on the cells"},
-    {"packing.width", "the domain of the pack scene: any positive size"},
-    {"packing.height", "the domain of the pack scene: any positive size"},
+    {"packing.width",
+     "the domain of the pack scene: checked by its schema row, [1e-3, 1e6] m"},
+    {"packing.height",
+     "the domain of the pack scene: checked by its schema row, [1e-3, 1e6] m"},
     {"compare.seeds", "a count of DEM runs, no module option"},
     {"compare.wall_frictions",
      "each becomes a run's wall.friction (same rule)"},
