@@ -84,10 +84,10 @@ dlo::DloResult solve_or_throw(const dlo::Problem& p, const dlo::DloOptions& o,
 
 void write_outputs(const dlo::Problem& p, const dlo::DloResult& r,
                    const nlohmann::json& summary,
-                   const std::filesystem::path& dir, const Case* resolved) {
+                   const std::filesystem::path& dir, const Case& resolved) {
   require_finite_summary(summary);
   prepare_output_dir(dir);
-  if (resolved) write_resolved_case(dir, *resolved);
+  write_resolved_case(dir, resolved);
   write_json_atomic(dir / "mechanism.json", dlo::mechanism_json(p, r));
   write_file_atomic(dir / "mechanism.svg", dlo::mechanism_svg(p, r));
   write_json_atomic(dir / "summary.json", summary);
@@ -181,7 +181,7 @@ nlohmann::json run_dlo_wall_job(const Case& c,
   s["gamma"] = w.soil.unit_weight;
   s["lambda"] = wall_force;
   s["K"] = earth_pressure_coefficient(w, wall_force);
-  write_outputs(p, r, s, dir, &c);
+  write_outputs(p, r, s, dir, c);
   return s;
 }
 
@@ -214,7 +214,7 @@ nlohmann::json run_dlo_footing_job(const Case& c,
   s["cohesion"] = f.soil.cohesion;
   s["phi"] = f.soil.friction_deg;
   if (f.soil.cohesion > 0) s["Nc"] = load / (f.soil.cohesion * f.breadth);
-  write_outputs(p, r, s, dir, &c);
+  write_outputs(p, r, s, dir, c);
   return s;
 }
 
