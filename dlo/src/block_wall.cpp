@@ -61,9 +61,14 @@ bool block_wall_problem(const packing::Packing& pk, const BlockWallOptions& o,
                 ? (o.raise >= 0 ? o.raise : 5.0 * g.particle_size)
                 : 0.0;
   g.retained_height = dom.height() - g.raise;
+  // A raise the caller left to its default is named as such: the value
+  // refused is then not one the user wrote.
   if (!(g.retained_height > 0))
     return refuse(why, "raise", g.raise,
-                  "leaves no retained height in a packing " +
+                  std::string(o.raise >= 0 ? ""
+                                           : "(the default, 5 mean cell "
+                                             "sizes) ") +
+                      "leaves no retained height in a packing " +
                       invalid_value_text(dom.height()) + " m high");
   g.bulk_unit_weight = o.unit_weight * solid / dom.area();
   const double mu_base = o.base_friction >= 0 ? o.base_friction : o.friction;

@@ -99,12 +99,29 @@ bool WallOptions::validate(Invalid* why) const {
 }
 
 bool FootingOptions::validate(Invalid* why) const {
-  if (!(breadth > 0.0 && depth > 0.0 && extent > 0.0))
-    return refuse(why, "footing", "breadth, depth and extent must be > 0");
+  // The wall's bounds, for the same reasons: a millimetre to 100 km keeps
+  // the lattice's coordinates and the LP's costs in the solvers' range;
+  // a soil block flatter or narrower than 1 : 100 gets one row or one
+  // column of cells.
+  const struct {
+    const char* name;
+    double value;
+  } sizes[] = {{"breadth", breadth}, {"depth", depth}, {"extent", extent}};
+  for (const auto& [name, value] : sizes)
+    if (!(value >= kMinHeight && value <= kMaxHeight))
+      return refuse(why, name, value, "must be in [0.001, 1e5] m");
+  const double width = 0.5 * breadth + extent;
+  if (!(depth >= kMinWidthRatio * width && width >= kMinWidthRatio * depth))
+    return refuse(why, "depth", depth,
+                  "must be within a factor 100 of the soil's width "
+                  "breadth / 2 + extent = " +
+                      invalid_value_text(width) + " m");
   if (!(soil.friction_deg >= 0.0 && soil.friction_deg < 90.0))
     return refuse(why, "phi", soil.friction_deg, "must be in [0, 90)");
-  if (!(soil.cohesion >= 0.0 && soil.unit_weight >= 0.0))
-    return refuse(why, "cohesion and gamma", "must be >= 0");
+  if (!(soil.cohesion >= 0.0 && soil.cohesion <= kMaxStress))
+    return refuse(why, "cohesion", soil.cohesion, "must be in [0, 1e9] Pa");
+  if (!(soil.unit_weight >= 0.0 && soil.unit_weight <= kMaxUnitWeight))
+    return refuse(why, "gamma", soil.unit_weight, "must be in [0, 1e9] N/m3");
   if (soil.cohesion == 0.0 && soil.friction_deg == 0.0)
     return refuse(why, "phi", soil.friction_deg,
                   "with cohesion = 0 the soil has no strength");

@@ -1,10 +1,16 @@
 #include "rampart/packing/chamfer.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <vector>
 
 namespace rampart::packing {
 namespace {
+
+// The shortest edge a chamfered cell may keep, relative to the cell's
+// size (the square root of its area): the tolerance the skin merges
+// vertices at, far above the 1e-16 rounding of a coordinate.
+constexpr double kResolvedEdge = 1e-9;
 
 bool at_domain_corner(Vec2 v, const Rect& d) {
   return (v.x == d.x0 || v.x == d.x1) && (v.y == d.y0 || v.y == d.y1);
@@ -13,6 +19,31 @@ bool at_domain_corner(Vec2 v, const Rect& d) {
 // The point at `f` of the way from v towards w. Both cells that share the
 // edge evaluate this with the same operands, so they get the same bits.
 Vec2 towards(Vec2 v, Vec2 w, double f) { return v + f * (w - v); }
+
+// Every edge of a chamfered cell (the cut at a corner, f times the span of
+// its neighbours; what is left of an edge, 1 - 2f times it) must be long
+// against the rounding of its end points, or its direction is noise: a
+// skin offsets along a random normal and the cell is no longer convex. An
+// edge that min_edge merges away is no edge.
+bool edges_resolved(const std::vector<Vec2>& v, std::size_t cell, double size,
+                    double fraction, double min_edge, std::string* why) {
+  const double shortest = kResolvedEdge * size;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double d = distance(v[k], v[(k + 1) % v.size()]);
+    if (d >= shortest || d < min_edge) continue;
+    std::ostringstream m;
+    m.precision(12);
+    m << "chamfer = " << fraction << ": leaves cell " << cell;
+    m.precision(6);
+    m << " an edge of " << d << " m, shorter than " << kResolvedEdge
+      << " of the cell's size (" << size
+      << " m), too short to have a direction; use 0, a chamfer that keeps "
+         "every edge longer, or a min_edge that merges it";
+    *why = m.str();
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -44,6 +75,8 @@ bool chamfer(const Packing& in, double fraction, Packing* out, std::string* why,
       }
       new_edge[i][k] = static_cast<int>(v.size()) - 1;
     }
+    if (!edges_resolved(v, i, std::sqrt(cell.area()), fraction, min_edge, why))
+      return false;
     // Merge vertices closer than min_edge into the midpoint of the pair
     // (computed from the original pair, so a shared edge's two cells get
     // the same point).

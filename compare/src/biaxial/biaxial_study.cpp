@@ -11,6 +11,7 @@
 
 #include "rampart/base/version.hpp"
 #include "rampart/compare/biaxial/small_strain_fit.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
 
@@ -42,10 +43,14 @@ double number_at(const json& j, const char* key, const fs::path& dir) {
   return j[key].get<double>();
 }
 
-// Replicates' mean and sample standard deviation (NaN sd for one run).
+// Replicates' mean and sample standard deviation: null only where n says
+// why (no mean of no run, no sd of one); a NaN of n runs stays NaN, and the
+// summary's check refuses it.
 json spread_json(const MeanInterval& s) {
-  auto value = [](double x) { return std::isfinite(x) ? json(x) : json(); };
-  return {{"mean", value(s.mean)}, {"sd", value(s.sd)}, {"n", s.n}};
+  auto value = [](double x, bool absent) { return absent ? json() : json(x); };
+  return {{"mean", value(s.mean, s.n < 1)},
+          {"sd", value(s.sd, s.n < 2)},
+          {"n", s.n}};
 }
 
 // "mean ± sd", "mean" for one run, "–" for none.
@@ -321,6 +326,7 @@ json run_biaxial_study(const std::vector<fs::path>& dirs, const fs::path& out) {
       {"fit_eq_6_12", fits["all"]["eq_6_12"]["status"]},
       {"rampart_version", kVersion},
   };
+  require_finite_summary(summary);
   prepare_output_dir(out);
   write_file_atomic(out / "study.csv", study_csv(runs));
   write_file_atomic(out / "shapes.csv", shapes_csv);

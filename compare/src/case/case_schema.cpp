@@ -186,12 +186,12 @@ std::vector<FieldSpec> build_schema() {
     real("blocks.base_friction", -1.0, below(10), "-; friction coefficient of the base and the condition B edge, < 0: particles.friction"),
     real("blocks.surcharge", 0.0, in(0, 1e9), "Pa; load on the blocks' top edges"),
 
-    real("footing.breadth", 2.0, above(0), "m; full width of the strip footing (scene dlo-footing; the DLO models half of it)"),
-    real("footing.depth", 2.0, above(0), "m; depth of the soil block under the footing"),
-    real("footing.extent", 3.0, above(0), "m; soil beyond the footing edge"),
-    real("footing.cohesion", 1.0, at_least(0), "Pa; soil cohesion (phi = 0 needs cohesion > 0)"),
+    real("footing.breadth", 2.0, in(1e-3, 1e5), "m; full width of the strip footing (scene dlo-footing; the DLO models half of it)"),
+    real("footing.depth", 2.0, in(1e-3, 1e5), "m; depth of the soil block under the footing"),
+    real("footing.extent", 3.0, in(1e-3, 1e5), "m; soil beyond the footing edge"),
+    real("footing.cohesion", 1.0, in(0, 1e9), "Pa; soil cohesion (phi = 0 needs cohesion > 0)"),
     real("footing.phi", 0.0, range(closed(0), open(90)), "deg; soil friction angle"),
-    real("footing.gamma", 0.0, at_least(0), "N/m3; soil unit weight, 0: weightless (Prandtl's N_c = 2 + pi)"),
+    real("footing.gamma", 0.0, in(0, 1e9), "N/m3; soil unit weight, 0: weightless (Prandtl's N_c = 2 + pi)"),
     boolean("footing.rough", true, "footing-soil interface: adhesion c (rough) or none (smooth)"),
 
     text("compare.phi_source", "biaxial", one_of({"biaxial", "value"}), "where the friction angle for theory comes from"),
@@ -222,6 +222,12 @@ std::vector<CrossFieldRule> build_cross_rules() {
        return !runs_dlo_wall(c) || c.get_double("dlo.gamma") <= 1e9; }},
     {"dlo.cohesion", "must be at most 1e9 Pa", [](const Case& c) {
        return !runs_dlo_wall(c) || c.get_double("dlo.cohesion") <= 1e9; }},
+    // dlo::FootingOptions: the soil block within 1 : 100 (one row or one
+    // column of cells beyond that).
+    {"footing.depth", "must be within a factor 100 of the soil's width footing.breadth / 2 + footing.extent", [](const Case& c) {
+       const double w = 0.5 * c.get_double("footing.breadth") + c.get_double("footing.extent");
+       const double d = c.get_double("footing.depth");
+       return c.get_string("scene.kind") != "dlo-footing" || (d >= 0.01 * w && w >= 0.01 * d); }},
     {"dlo.height", "must be 0 (from the wall) or at least 0.001 m", [](const Case& c) {
        const double h = c.get_double("dlo.height");
        return h == 0 || h >= 1e-3; }},

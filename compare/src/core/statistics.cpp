@@ -92,13 +92,15 @@ MeanInterval mean_interval(const std::vector<double>& values, double level) {
 }
 
 nlohmann::json interval_json(const MeanInterval& m) {
-  auto v = [](double x) {
-    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+  // Null only where n says why (no mean of no value, no spread of one); a
+  // NaN of n values stays NaN for the summary's finite check to refuse.
+  auto v = [](double x, bool absent) {
+    return absent ? nlohmann::json() : nlohmann::json(x);
   };
-  return {{"mean", v(m.mean)},
-          {"ci95_low", v(m.low())},
-          {"ci95_high", v(m.high())},
-          {"sd", v(m.sd)},
+  return {{"mean", v(m.mean, m.n < 1)},
+          {"ci95_low", v(m.low(), m.n < 2)},
+          {"ci95_high", v(m.high(), m.n < 2)},
+          {"sd", v(m.sd, m.n < 2)},
           {"n", m.n}};
 }
 

@@ -8,6 +8,7 @@
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/csv.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 
 namespace rampart::compare {
@@ -133,6 +134,9 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
+  // G0 is null unless biaxial.protocol = "small-strain" (the "protocol"
+  // beside it says which); no other number may be missing.
+  require_finite_summary(summary);
   prepare_output_dir(dir);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");

@@ -11,6 +11,7 @@
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/csv.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 #include "rampart/theory/earth_pressure.hpp"
 
@@ -157,6 +158,13 @@ nlohmann::json run_dem_wall_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
+  // K at d/H = 0.5 % exists only if the wall got there; any other
+  // non-finite number is a failed run.
+  set_result(summary, "K_at_0.5pct", r.summary.K_at_half_percent,
+             !(r.summary.d_over_h_final >= 0.005),
+             "the wall stopped at d/H = " +
+                 format_number(r.summary.d_over_h_final) + ", before 0.5 %");
+  require_finite_summary(summary);
   prepare_output_dir(dir);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "jobs/case_keys.hpp"
-#include "jobs/finite_summary.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 #include "rampart/dlo/block_mechanism.hpp"

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "jobs/case_keys.hpp"
-#include "jobs/finite_summary.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/dlo/mechanism.hpp"
 #include "rampart/theory/earth_pressure.hpp"
 
@@ -29,12 +29,11 @@ constexpr CaseKey kWallKeys[] = {
     {"surcharge", "dlo.surcharge"},
     {"condition", "wall.condition"},
 };
-// dlo::FootingOptions: its soil and its size (the schema's footing.*
-// bounds refuse a non-positive size or a negative cohesion first).
+// dlo::FootingOptions: its soil and its size.
 constexpr CaseKey kFootingKeys[] = {
-    {"phi", "footing.phi"},
-    {"cohesion", "footing.cohesion"},
-    {"gamma", "footing.gamma"},
+    {"phi", "footing.phi"},     {"cohesion", "footing.cohesion"},
+    {"gamma", "footing.gamma"}, {"breadth", "footing.breadth"},
+    {"depth", "footing.depth"}, {"extent", "footing.extent"},
 };
 constexpr CaseKey kSolverKeys[] = {
     {"nodes", "dlo.nodes"},

@@ -7,6 +7,7 @@
 #include "jobs/case_keys.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/csv.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/packing/chamfer.hpp"
 #include "rampart/packing/descriptors.hpp"
 #include "rampart/packing/imc.hpp"
@@ -142,6 +143,7 @@ PackResult make_pack(const Case& c) {
   s["seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
           .count();
+  require_finite_summary(s);
   out.summary = std::move(s);
   return out;
 }

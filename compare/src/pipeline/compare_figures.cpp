@@ -6,6 +6,7 @@
 #include <iterator>
 #include <utility>
 
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/figures/field_maps.hpp"
 #include "rampart/compare/figures/particle_map.hpp"
@@ -141,9 +142,11 @@ void write_overlay(const json& sn, const json& mechanism,
     if (std::isfinite(rupture_angle)) mo.measured_angle_deg = rupture_angle;
   }
   out.rupture = {{"d_over_H", sn["d_over_H"]},
-                 {"measured_angle_deg",
-                  std::isfinite(rupture_angle) ? json(rupture_angle) : json()},
                  {"rankine_angle_deg", mo.rankine_angle_deg}};
+  set_result(out.rupture, "measured_angle_deg", rupture_angle,
+             !std::isfinite(rupture_angle),
+             in.passive ? "no rupture line found in the rotation map"
+                        : "measured for a passive wall only");
   mo.title =
       "DEM rotation at d/H = " + format_number(sn["d_over_H"].get<double>()) +
       "; DLO slip lines (green, phi_crit); Rankine line (orange "

@@ -50,6 +50,7 @@
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/csv.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
@@ -111,7 +112,8 @@ struct CompareState {
   std::vector<PhiDelta> pairs;
   // pairs' runs, then one per further configuration (configs[1], ...)
   std::vector<fs::path> dlo_dirs;
-  std::vector<double> dlo_K;  // per dlo_dirs; NaN: the run failed
+  std::vector<double> dlo_K;     // per dlo_dirs; NaN: the run failed
+  std::vector<bool> dlo_failed;  // per dlo_dirs; recorded in dlo_failures
   json dlo_failures = json::array();
   // theory, blocks: the comparison's rows and the K - d/H levels
   json rows = json::array();
@@ -306,6 +308,8 @@ void run_dlo(CompareState& s) {
                                 {"message", outcomes[k].message}});
   }
   for (std::size_t k = 0; k < outcomes.size(); ++k)
+    s.dlo_failed.push_back(outcomes[k].exit_code != 0);
+  for (std::size_t k = 0; k < outcomes.size(); ++k)
     s.dlo_K.push_back(outcomes[k].exit_code == 0
                           ? required_json(s.dlo_dirs[k] / "summary.json")
                                 .at("K")
@@ -313,23 +317,29 @@ void run_dlo(CompareState& s) {
                           : NAN);
 }
 
+// Why a DEM K at d/H = 0.5 % is missing: no seed got there.
+const std::string kNoHalfPercent =
+    "no DEM seed reached d/H = 0.5 % (wall.travel too short)";
+
 // One row of the comparison: a model's K at a pair, and the DEM's ratios
 // to it.
+// A K that is absent by design (a DLO that failed, recorded in
+// dlo_failures) is null with its reason, and so are its ratios; any other
+// non-finite number stays, for the summary's check.
 void add_row(CompareState& s, const std::string& method, const PhiDelta& q,
-             double K) {
+             double K, bool failed = false) {
   const DemStats& own = s.own();
-  s.rows.push_back(
-      {{"method", method},
-       {"phi_from", q.phi_from},
-       {"phi_deg", q.phi},
-       {"delta_from", q.delta_from},
-       {"delta_deg", q.delta},
-       {"delta_capped", q.capped},
-       {"K", K},
-       {"DEM_K_peak_over_K", own.k_peak.mean / K},
-       {"DEM_K_half_percent_over_K",
-        std::isfinite(own.k_half.mean) ? json(own.k_half.mean / K) : json()},
-       {"DEM_K_critical_over_K", own.k_crit.mean / K}});
+  const std::string why =
+      "the " + method + " at this pair failed (dlo_failures)";
+  json row = {{"method", method},     {"phi_from", q.phi_from},
+              {"phi_deg", q.phi},     {"delta_from", q.delta_from},
+              {"delta_deg", q.delta}, {"delta_capped", q.capped}};
+  set_result(row, "K", K, failed, why);
+  set_result(row, "DEM_K_peak_over_K", own.k_peak.mean / K, failed, why);
+  set_result(row, "DEM_K_half_percent_over_K", own.k_half.mean / K,
+             failed || own.k_half.n == 0, failed ? why : kNoHalfPercent);
+  set_result(row, "DEM_K_critical_over_K", own.k_crit.mean / K, failed, why);
+  s.rows.push_back(std::move(row));
   s.csv += csv_line({method, q.phi_from, format_number(q.phi), q.delta_from,
                      format_number(q.delta), q.capped ? "1" : "0",
                      format_number(K), format_number(own.k_peak.mean / K),
@@ -356,7 +366,8 @@ void theory_rows(CompareState& s) {
         {"powrie", s.passive ? po.Kp : po.Ka},
         {"sokolovskii", so.K}};
     for (const auto& [method, K] : ks) {
-      add_row(s, method, q, K);
+      // Only the DLO may fail and leave the comparison going.
+      add_row(s, method, q, K, method == "dlo" && s.dlo_failed[k]);
       if (!std::isfinite(K)) continue;
       // Figure levels: every model at phi_crit, and the DLO and the slip
       // lines at phi_peak, both with the mobilised delta.
@@ -403,16 +414,18 @@ void block_rows(CompareState& s) {
   s.levels.push_back({"blocks", LevelStrength::kRigidBlocks, m.mean});
 }
 
+// The design DLO is NaN exactly when its solve failed (design_check
+// records it in dlo_failures).
+const std::string kDesignDloFailed =
+    "the DLO at the design strengths failed (dlo_failures)";
+
 json design_combination_json(const theory::DesignKp& d) {
-  return {{"combination", d.combination},
-          {"phi_d", d.phi_d},
-          {"delta_d", d.delta_d},
-          {"gamma_G", d.gamma_G},
-          {"rankine", d.rankine},
-          {"coulomb", d.coulomb},
-          {"powrie", d.powrie},
-          {"sokolovskii", d.sokolovskii},
-          {"dlo", d.dlo}};
+  json j = {{"combination", d.combination}, {"phi_d", d.phi_d},
+            {"delta_d", d.delta_d},         {"gamma_G", d.gamma_G},
+            {"rankine", d.rankine},         {"coulomb", d.coulomb},
+            {"powrie", d.powrie},           {"sokolovskii", d.sokolovskii}};
+  set_result(j, "dlo", d.dlo, std::isnan(d.dlo), kDesignDloFailed);
+  return j;
 }
 
 // The design check of one kind of wall (k = delta_d / phi_d), governed by
@@ -428,17 +441,18 @@ json design_for_wall(const CompareState& s, const std::string& label, double k,
       rows[theory::governing_combination(rows, "sokolovskii")];
   const double design_K = gov.sokolovskii / gov.gamma_G;
   const DemStats& own = s.own();
-  return {{"wall", label},
-          {"k", k},
-          {"combinations", combos},
-          {"governing", gov.combination},
-          {"design_K_per_unit_action", design_K},
-          {"DEM_K_half_percent_over_design",
-           std::isfinite(own.k_half.mean) ? json(own.k_half.mean / design_K)
-                                          : json()},
-          {"DEM_K_peak_over_design", own.k_peak.mean / design_K},
-          {"DEM_K_critical_over_design", own.k_crit.mean / design_K},
-          {"DLO_over_sokolovskii", gov.dlo / gov.sokolovskii}};
+  json j = {{"wall", label},
+            {"k", k},
+            {"combinations", combos},
+            {"governing", gov.combination},
+            {"design_K_per_unit_action", design_K},
+            {"DEM_K_peak_over_design", own.k_peak.mean / design_K},
+            {"DEM_K_critical_over_design", own.k_crit.mean / design_K}};
+  set_result(j, "DEM_K_half_percent_over_design", own.k_half.mean / design_K,
+             own.k_half.n == 0, kNoHalfPercent);
+  set_result(j, "DLO_over_sokolovskii", gov.dlo / gov.sokolovskii,
+             std::isnan(gov.dlo), kDesignDloFailed);
+  return j;
 }
 
 // Passive resistance only. The DLO at the design strengths runs here, in
@@ -503,6 +517,7 @@ json write_outputs(const CompareState& s) {
   in.passive = s.passive;
   const SnapshotMaps maps = write_snapshot_maps(in, s.dir);
   const json summary = summary_json(s, maps);
+  require_finite_summary(summary);
   write_file_atomic(s.dir / "comparison.csv", s.csv);
   write_file_atomic(s.dir / "friction_series.csv",
                     friction_series_csv(s.friction_points));

@@ -4,6 +4,7 @@
 
 #include "rampart/base/angles.hpp"
 #include "rampart/compare/core/csv.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/theory/characteristics.hpp"
 #include "rampart/theory/earth_pressure.hpp"
@@ -198,16 +199,19 @@ std::string friction_series_csv(
 
 json friction_series_json(const std::vector<FrictionSeriesPoint>& points) {
   json out = json::array();
-  for (const FrictionSeriesPoint& p : points)
-    out.push_back(
-        {{"condition", p.condition},
-         {"wall_friction", p.wall_friction},
-         {"contact_friction", p.contact_friction},
-         {"K_peak", interval_json(p.k_peak)},
-         {"tan_delta_peak", interval_json(p.tan_delta_peak)},
-         {"K_critical", interval_json(p.k_critical)},
-         {"tan_delta_critical", interval_json(p.tan_delta_critical)},
-         {"DLO_K_phi_crit", std::isfinite(p.dlo_K) ? json(p.dlo_K) : json()}});
+  for (const FrictionSeriesPoint& p : points) {
+    json j = {{"condition", p.condition},
+              {"wall_friction", p.wall_friction},
+              {"contact_friction", p.contact_friction},
+              {"K_peak", interval_json(p.k_peak)},
+              {"tan_delta_peak", interval_json(p.tan_delta_peak)},
+              {"K_critical", interval_json(p.k_critical)},
+              {"tan_delta_critical", interval_json(p.tan_delta_critical)}};
+    // NaN exactly when that DLO failed (a succeeded one is finite).
+    set_result(j, "DLO_K_phi_crit", p.dlo_K, std::isnan(p.dlo_K),
+               "the DLO of this configuration failed (dlo_failures)");
+    out.push_back(std::move(j));
+  }
   return out;
 }
 

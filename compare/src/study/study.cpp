@@ -55,6 +55,12 @@ std::optional<double> number(const toml::node* n) {
   return std::nullopt;
 }
 
+// One axis longer than a study may be is refused before its values are
+// made (a count of 1e9 would allocate them all).
+const std::string kAxisRule = "an axis has at most " +
+                              std::to_string(kMaxStudyCases) +
+                              " values (the most cases a study expands to)";
+
 // The values of one [[axis]] table.
 StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
   const std::string at = "axis[" + std::to_string(index) + "]";
@@ -88,6 +94,10 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
   if (const auto* values = t.get_as<toml::array>("values")) {
     if (t.contains("from") || t.contains("to"))
       throw study_error(file, at, "give values or a range, not both");
+    if (values->size() > kMaxStudyCases)
+      throw study_error(
+          file, at + ".values",
+          std::to_string(values->size()) + " values: " + kAxisRule);
     for (const toml::node& v : *values) axis.values.push_back(set_text(v));
   } else {
     const auto from = number(t.get("from")), to = number(t.get("to"));
@@ -102,9 +112,13 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
     if (step && count)
       throw study_error(file, at, "give step or count, not both");
     if (count) {
-      const int n = static_cast<int>(*count);
-      if (n < 1 || *count != n)
+      // Checked before the cast: a count past an int is not one.
+      if (!(*count >= 1 && *count == std::floor(*count)))
         throw study_error(file, at + ".count", "must be an integer >= 1");
+      if (*count > static_cast<double>(kMaxStudyCases))
+        throw study_error(file, at + ".count",
+                          format_number(*count) + ": " + kAxisRule);
+      const int n = static_cast<int>(*count);
       if (geometric && !(*from > 0 && *to > 0))
         throw study_error(file, at, "a log range needs from, to > 0");
       for (int k = 0; k < n; ++k) {
@@ -123,7 +137,12 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
                               format_number(*from) + ", to " +
                               format_number(*to) + ")");
       const double n = std::floor((*to - *from) / s + 1e-9);
-      if (n > 1e6) throw study_error(file, at, "more than 10^6 values");
+      if (!(n + 1 <= static_cast<double>(kMaxStudyCases)))
+        throw study_error(file, at,
+                          format_number(n + 1) + " values from " +
+                              format_number(*from) + " to " +
+                              format_number(*to) + " by " + format_number(s) +
+                              ": " + kAxisRule);
       for (int k = 0; k <= static_cast<int>(n); ++k)
         axis.values.push_back(text(*from + k * s));
     }
@@ -289,6 +308,24 @@ SlurmResources read_slurm(const fs::path& file, const toml::table& t) {
   return out;
 }
 
+// The number of cases the axes expand to, bounded before the expansion
+// allocates them (each axis alone is within the bound, so the product is
+// formed without overflow by stopping as soon as it passes it).
+void check_case_count(const fs::path& file, const Study& s) {
+  if (s.zip || s.axes.empty()) return;  // a zip is as long as one axis
+  std::size_t cases = 1;
+  std::string sizes;
+  for (const StudyAxis& a : s.axes) {
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(a.values.size());
+    if (cases <= kMaxStudyCases) cases *= a.values.size();
+  }
+  if (cases > kMaxStudyCases)
+    throw study_error(file, "axis",
+                      "the product of the axes (" + sizes + ") is more than " +
+                          std::to_string(kMaxStudyCases) +
+                          " cases, the most a study expands to");
+}
+
 }  // namespace
 
 std::string case_content_hash(const Case& c) {
@@ -332,6 +369,7 @@ Study load_study(const fs::path& file) {
   if (const toml::node* sl = doc.get("slurm"))
     s.slurm = read_slurm(file, table_of(file, "slurm", *sl));
 
+  check_case_count(file, s);
   // Expansion: product (first axis slowest) or zip.
   std::vector<std::vector<std::size_t>> points;
   if (s.axes.empty()) {

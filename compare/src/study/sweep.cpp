@@ -13,6 +13,7 @@
 #include "rampart/compare/biaxial/biaxial_study.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
+#include "study/script_words.hpp"
 #include "study/study_report.hpp"
 
 namespace rampart::compare {
@@ -364,16 +365,23 @@ std::string slurm_script(const Study& study, const fs::path& study_file,
           ? std::min<std::size_t>(cases,
                                   static_cast<std::size_t>(study.slurm.tasks))
           : cases;
-  const fs::path abs_out = fs::absolute(out).lexically_normal();
+  // Every path goes through script_path (no control characters) and is
+  // quoted for the reader of its line (script_words.hpp).
+  const std::string abs_out =
+      script_path(fs::absolute(out).lexically_normal(), "--out");
+  const std::string abs_study =
+      script_path(fs::absolute(study_file).lexically_normal(), "study");
+  const std::string binary = script_path(
+      fs::absolute(rampart_binary).lexically_normal(), "the rampart binary");
   std::string s = "#!/bin/bash\n";
   s += "# rampart sweep as a Slurm job array: task i of " + std::to_string(n) +
        " runs shard i/" + std::to_string(n) + " of the study's " +
        std::to_string(cases) +
-       " cases. Assemble the study afterwards with\n#   " +
-       rampart_binary.string() + " sweep " +
-       fs::absolute(study_file).lexically_normal().string() +
-       " --collect --out " + abs_out.string() + "\n";
-  s += "#SBATCH --job-name=rampart-" + study_file.stem().string() + "\n";
+       " cases. Assemble the study afterwards with\n#   " + sh_quoted(binary) +
+       " sweep " + sh_quoted(abs_study) + " --collect --out " +
+       sh_quoted(abs_out) + "\n";
+  s += "#SBATCH --job-name=rampart-" + sbatch_name(study_file.stem().string()) +
+       "\n";
   s += "#SBATCH --array=0-" + std::to_string(n == 0 ? 0 : n - 1) + "\n";
   s += "#SBATCH --ntasks=1\n";
   s += "#SBATCH --cpus-per-task=" + std::to_string(study.slurm.cpus_per_task) +
@@ -382,12 +390,14 @@ std::string slurm_script(const Study& study, const fs::path& study_file,
   s += "#SBATCH --time=" + study.slurm.time + "\n";
   if (!study.slurm.partition.empty())
     s += "#SBATCH --partition=" + study.slurm.partition + "\n";
-  s += "#SBATCH --output=" + (abs_out / "slurm" / "%A_%a.out").string() + "\n";
-  s += "exec " + fs::absolute(rampart_binary).lexically_normal().string() +
-       " sweep " + fs::absolute(study_file).lexically_normal().string() +
+  s += "#SBATCH --output=" +
+       sbatch_file_quoted((fs::path(abs_out) / "slurm").string() + "/",
+                          "%A_%a.out") +
+       "\n";
+  s += "exec " + sh_quoted(binary) + " sweep " + sh_quoted(abs_study) +
        " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(n) + "\" --jobs " +
        std::to_string(study.slurm.cpus_per_task) + " --out " +
-       abs_out.string() + "\n";
+       sh_quoted(abs_out) + "\n";
   return s;
 }
 

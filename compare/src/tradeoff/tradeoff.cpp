@@ -12,6 +12,7 @@
 
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
@@ -200,6 +201,9 @@ class Tradeoff {
     std::map<std::string, int> status;
     for (const TradeoffRow& r : rows) ++status[r.status];
     summary["status"] = status;
+    // The settings' NaNs (a knob not run) stay in the tables; the summary's
+    // numbers are all measured.
+    require_finite_summary(summary);
     write_json_atomic(out_ / "summary.json", summary);
     return summary;
   }

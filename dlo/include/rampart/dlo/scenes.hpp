@@ -41,11 +41,11 @@ Problem wall_problem(const WallOptions& options);
 // block `depth` deep and `extent` wide beyond the footing edge, pushed
 // down at unit velocity; symmetry plane on the left.
 struct FootingOptions {
-  double breadth = 2.0;  // m; full footing width
-  double depth = 2.0;    // m
-  double extent = 3.0;   // m; soil beyond the footing edge
-  Soil soil{0.0, 1.0, 0.0};
-  bool rough = true;  // footing-soil interface: adhesion c (rough) or 0
+  double breadth = 2.0;      // m; full footing width, [1e-3, 1e5]
+  double depth = 2.0;        // m, [1e-3, 1e5]; within 1 : 100 of the width
+  double extent = 3.0;       // m; soil beyond the footing edge, [1e-3, 1e5]
+  Soil soil{0.0, 1.0, 0.0};  // cohesion and gamma in [0, 1e9] Pa, N/m3
+  bool rough = true;         // footing-soil interface: adhesion c (rough) or 0
 
   bool validate(Invalid* why = nullptr) const;
 };

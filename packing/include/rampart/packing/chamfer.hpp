@@ -13,7 +13,10 @@ namespace rampart::packing {
 // adjacent edge's length from V, so the cells around V leave a k-gon void
 // and every shared edge keeps its middle (1 - 2 fraction) as the contact.
 // fraction in [0, 0.5); 0 returns the packing unchanged. Returns false
-// (with `why`) for a fraction out of range.
+// (with `why`) for a fraction out of range, or one that leaves a cell an
+// edge shorter than 1e-9 of the cell's size (the square root of its area)
+// that min_edge does not merge: so short an edge has no direction
+// (chamfer 1e-15 gives edges of 1e-16 m).
 // min_edge (m) > 0: two consecutive vertices of a chamfered cell closer
 // than it are merged into their midpoint (both cells sharing an edge merge
 // the same pair, so they still meet exactly); an edge that vanishes gets

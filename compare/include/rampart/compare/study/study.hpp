@@ -27,6 +27,7 @@
 // averaged with a 95 % interval.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -35,6 +36,11 @@
 #include "rampart/compare/case/case_file.hpp"
 
 namespace rampart::compare {
+
+// The most cases a study expands to (a product's or a zip's length, so
+// also the most values of one axis): each case is resolved and hashed when
+// the study is read, and the largest thesis studies have a few hundred.
+inline constexpr std::size_t kMaxStudyCases = 10000;
 
 struct StudyAxis {
   std::string key;
@@ -75,8 +81,9 @@ struct Study {
 
 // Reads and expands a study file. Throws InputError naming the study
 // field (or the case key, with the case's own rule) for anything invalid:
-// a missing base, an unknown axis key, an empty axis, a bad range, zip
-// axes of different lengths, a report key that is not an axis, a value
+// a missing base, an unknown axis key, an empty axis, a bad range, an
+// axis or a product of axes over kMaxStudyCases, zip axes of different
+// lengths, a report key that is not an axis, a value
 // breaking its field's rule, two axis points giving the same case.
 Study load_study(const std::filesystem::path& file);
 

@@ -92,6 +92,9 @@ nlohmann::json collect_study(const Study& study,
 // The sbatch script of a job array: task i of n runs `rampart sweep
 // STUDY --shard i/n --out DIR` (n = slurm.tasks or one per case), with
 // the study's per-task resources; `--collect` assembles the study after.
+// The paths are quoted for bash and for sbatch's own #SBATCH parser (any
+// character but a control character: a path holding one is InputError
+// under "--out", "study" or "the rampart binary").
 std::string slurm_script(const Study& study,
                          const std::filesystem::path& study_file,
                          const std::filesystem::path& out,
