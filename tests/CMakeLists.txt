@@ -39,12 +39,15 @@ rampart_test(test_compare compare
   compare/test_study.cpp
   compare/test_worker_pool.cpp
   compare/test_toml_depth.cpp
+  compare/test_finite_summary.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_compare rampart)
 target_link_libraries(test_compare PRIVATE PkgConfig::CAIRO)
+# The progress line and the summary check are private to compare/src.
+target_include_directories(test_compare PRIVATE ${CMAKE_SOURCE_DIR}/compare/src)
 
 # Parameter studies: local, resumed, MPI ranks and Slurm shards.
 rampart_test(test_sweep sweep compare/test_sweep.cpp)
@@ -93,7 +96,7 @@ target_include_directories(test_dem PRIVATE ${CMAKE_SOURCE_DIR}/dem/src)
 # are bench/extremes_long.sh).
 set(RAMPART_TEST_LIBS "")
 rampart_test(test_extremes extremes extremes/test_extremes.cpp
-  extremes/test_hostile_files.cpp)
+  extremes/test_hostile_files.cpp extremes/test_reproducers.cpp)
 target_compile_definitions(test_extremes PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -61,6 +61,12 @@ const std::string kAxisRule = "an axis has at most " +
                               std::to_string(kMaxStudyCases) +
                               " values (the most cases a study expands to)";
 
+// A count as digits (1000000, not 1e+06) while a double holds it exactly.
+std::string count_text(double n) {
+  return n < 1e15 ? std::to_string(static_cast<std::int64_t>(n))
+                  : format_number(n);
+}
+
 // The values of one [[axis]] table.
 StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
   const std::string at = "axis[" + std::to_string(index) + "]";
@@ -117,7 +123,7 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
         throw study_error(file, at + ".count", "must be an integer >= 1");
       if (*count > static_cast<double>(kMaxStudyCases))
         throw study_error(file, at + ".count",
-                          format_number(*count) + ": " + kAxisRule);
+                          count_text(*count) + ": " + kAxisRule);
       const int n = static_cast<int>(*count);
       if (geometric && !(*from > 0 && *to > 0))
         throw study_error(file, at, "a log range needs from, to > 0");
@@ -139,7 +145,7 @@ StudyAxis read_axis(const fs::path& file, const toml::table& t, int index) {
       const double n = std::floor((*to - *from) / s + 1e-9);
       if (!(n + 1 <= static_cast<double>(kMaxStudyCases)))
         throw study_error(file, at,
-                          format_number(n + 1) + " values from " +
+                          count_text(n + 1) + " values from " +
                               format_number(*from) + " to " +
                               format_number(*to) + " by " + format_number(s) +
                               ": " + kAxisRule);

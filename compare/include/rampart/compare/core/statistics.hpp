@@ -25,8 +25,9 @@ struct MeanInterval {
 MeanInterval mean_interval(const std::vector<double>& values,
                            double level = 0.95);
 
-// {"mean", "ci95_low", "ci95_high", "sd", "n"}, null for a value that is
-// not finite (NaN is not JSON).
+// {"mean", "ci95_low", "ci95_high", "sd", "n"}: the mean null for n = 0,
+// the interval and sd null for n < 2 (n says why); a NaN of n values is
+// kept, for the summary's finite check (core/finite_summary.hpp).
 nlohmann::json interval_json(const MeanInterval& m);
 
 }  // namespace rampart::compare
