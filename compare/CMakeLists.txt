@@ -23,6 +23,7 @@ add_library(rampart_compare STATIC
   src/case/case_schema.cpp
   src/case/presets.cpp
   src/core/csv.cpp
+  src/core/folder_lock.cpp
   src/core/output.cpp
   src/core/statistics.cpp
   src/core/worker_pool.cpp

@@ -1,6 +1,7 @@
 #include "rampart/compare/core/output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <array>
@@ -9,10 +10,12 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "rampart/base/version.hpp"
 
@@ -90,6 +93,35 @@ void write_all(const TempFile& tmp, std::string_view content,
   }
 }
 
+// The test hook of write_file_atomic (output.hpp): never returns when the
+// environment names this file. Sleeping, not raising, so the test decides
+// how the run ends (SIGKILL, as the kernel or a scheduler would).
+void pause_if_asked(const fs::path& target) {
+  const char* name = std::getenv("RAMPART_TEST_PAUSE_BEFORE_RENAME");
+  if (name == nullptr || target.filename() != name) return;
+  for (;;) ::pause();
+}
+
+// The writer's process id in a temporary file's name `.NAME.tmp-PID-N`, or
+// 0 when the name is not one of write_file_atomic's.
+pid_t temporary_owner(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp-");
+  if (name.empty() || name[0] != '.' || at == std::string::npos || at == 0)
+    return 0;
+  const char* p = name.c_str() + at + 5;
+  const char* end = name.c_str() + name.size();
+  long long pid = 0, counter = 0;
+  const auto [dash, e1] = std::from_chars(p, end, pid);
+  if (e1 != std::errc() || dash == end || *dash != '-' || pid <= 0) return 0;
+  const auto [last, e2] = std::from_chars(dash + 1, end, counter);
+  if (e2 != std::errc() || last != end) return 0;
+  return static_cast<pid_t>(pid);
+}
+
+// A process that may still write (kill(pid, 0) succeeds or is refused by
+// permission); a reused pid only keeps a dead writer's file a while longer.
+bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
 // Best effort: makes the rename itself durable. Failure only weakens the
 // guarantee after a power loss, never correctness, so it is not reported.
 void sync_directory(const fs::path& dir) {
@@ -111,6 +143,8 @@ std::string_view exit_code_name(ExitCode code) {
       return "invalid_input";
     case ExitCode::kSolveFailed:
       return "solve_failed";
+    case ExitCode::kFolderOwned:
+      return "folder_owned";
   }
   return "failure";
 }
@@ -170,6 +204,7 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
     throw OutputError("cannot write '" + path.string() +
                       "': flushing to disk failed: " + errno_text(errno));
   }
+  pause_if_asked(path);
   if (const int err = tmp.close(); err != 0) {
     throw OutputError("cannot write '" + path.string() +
                       "': closing failed: " + errno_text(err));
@@ -191,7 +226,20 @@ void write_json_atomic(const fs::path& path, const nlohmann::json& value) {
                               "\n");
 }
 
-void prepare_output_dir(const fs::path& dir) {
+int remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  int removed = 0;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const pid_t owner = temporary_owner(it->path().filename().string());
+    if (owner == 0 || process_alive(owner)) continue;
+    std::error_code rm;
+    if (fs::remove(it->path(), rm)) ++removed;
+  }
+  return removed;
+}
+
+void prepare_output_dir(const fs::path& dir, EarlierSummary earlier) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
     throw OutputError("output folder '" + dir.string() +
@@ -202,11 +250,18 @@ void prepare_output_dir(const fs::path& dir) {
     throw OutputError("cannot create output folder '" + dir.string() +
                       "': " + ec.message());
   }
-  fs::remove(dir / "error.json", ec);
-  if (ec) {
-    throw OutputError("cannot remove stale '" + (dir / "error.json").string() +
-                      "': " + ec.message());
+  // The marker first: from here on the folder reads as unfinished.
+  std::vector<const char*> stale = {"error.json"};
+  if (earlier == EarlierSummary::kRemove)
+    stale.insert(stale.begin(), "summary.json");
+  for (const char* name : stale) {
+    fs::remove(dir / name, ec);
+    if (ec) {
+      throw OutputError("cannot remove stale '" + (dir / name).string() +
+                        "': " + ec.message());
+    }
   }
+  (void)remove_stale_temporaries(dir);
 }
 
 fs::path write_error_file(const fs::path& dir, ExitCode exit_code,
@@ -216,6 +271,13 @@ fs::path write_error_file(const fs::path& dir, ExitCode exit_code,
   if (ec) {
     throw OutputError("cannot create output folder '" + dir.string() +
                       "': " + ec.message());
+  }
+  // An earlier run's marker must not outlive this failure; if it cannot
+  // be removed the folder would lie, so that is the error reported.
+  fs::remove(dir / "summary.json", ec);
+  if (ec) {
+    throw OutputError("cannot remove stale '" +
+                      (dir / "summary.json").string() + "': " + ec.message());
   }
   nlohmann::json error = {
       {"exit_code", static_cast<int>(exit_code)},

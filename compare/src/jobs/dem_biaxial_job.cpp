@@ -103,6 +103,8 @@ dem::BiaxialSceneOptions dem_biaxial_options(const Case& c) {
 nlohmann::json run_dem_biaxial_job(const Case& c,
                                    const std::filesystem::path& dir) {
   const dem::BiaxialSceneOptions o = dem_biaxial_options(c);
+  // Before computing: the folder's earlier results stop counting now.
+  prepare_output_dir(dir);
   nlohmann::json backfill_summary;
   dem::BiaxialScene scene(o,
                           biaxial_backfill_from_case(c, o, &backfill_summary));
@@ -133,7 +135,6 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
-  prepare_output_dir(dir);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");
   write_json_atomic(dir / "summary.json", summary);

@@ -120,6 +120,8 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
 nlohmann::json run_dem_wall_job(const Case& c,
                                 const std::filesystem::path& dir) {
   const dem::WallSceneOptions o = dem_wall_options(c);
+  // Before computing: the folder's earlier results stop counting now.
+  prepare_output_dir(dir);
   nlohmann::json backfill_summary;
   dem::WallScene scene(o, wall_backfill_from_case(c, o, &backfill_summary));
   ProgressLine progress("wall");
@@ -157,7 +159,6 @@ nlohmann::json run_dem_wall_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
-  prepare_output_dir(dir);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");
   write_json_atomic(dir / "snapshots.json",

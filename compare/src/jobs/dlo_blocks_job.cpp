@@ -90,6 +90,8 @@ dlo::BlockWallOptions block_wall_options(const Case& c) {
 
 nlohmann::json run_dlo_blocks_job(const Case& c,
                                   const std::filesystem::path& dir) {
+  // Before computing: the folder's earlier results stop counting now.
+  prepare_output_dir(dir);
   const std::string path = c.get_string("blocks.packing");
   nlohmann::json source;
   packing::Packing pk;
@@ -149,7 +151,6 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
   require_finite_summary(summary);
-  prepare_output_dir(dir);
   write_resolved_case(dir, c);
   write_json_atomic(dir / "packing.json", packing::packing_to_json(pk));
   write_json_atomic(dir / "mechanism.json",

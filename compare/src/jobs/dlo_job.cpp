@@ -86,7 +86,6 @@ void write_outputs(const dlo::Problem& p, const dlo::DloResult& r,
                    const nlohmann::json& summary,
                    const std::filesystem::path& dir, const Case& resolved) {
   require_finite_summary(summary);
-  prepare_output_dir(dir);
   write_resolved_case(dir, resolved);
   write_json_atomic(dir / "mechanism.json", dlo::mechanism_json(p, r));
   write_file_atomic(dir / "mechanism.svg", dlo::mechanism_svg(p, r));
@@ -164,6 +163,8 @@ nlohmann::json run_dlo_wall_job(const Case& c,
                                 const std::filesystem::path& dir) {
   const dlo::WallOptions w = dlo_wall_options(c);
   const dlo::DloOptions o = dlo_solver_options(c);
+  // Before computing: the folder's earlier results stop counting now.
+  prepare_output_dir(dir);
   const dlo::Problem p = dlo::wall_problem(w);
   const dlo::DloResult r = solve_or_throw(p, o, kWallKeys);
   // The block moves along +x (passive) or -x (active); the force on the
@@ -203,6 +204,8 @@ nlohmann::json run_dlo_footing_job(const Case& c,
   const dlo::DloOptions o = dlo_solver_options(c);
   Invalid why;
   if (!f.validate(&why)) throw_refused(why, kFootingKeys);
+  // Before computing: the folder's earlier results stop counting now.
+  prepare_output_dir(dir);
   const dlo::Problem p = dlo::footing_problem(f);
   const dlo::DloResult r = solve_or_throw(p, o, kFootingKeys);
   nlohmann::json s = solve_summary(r, o);

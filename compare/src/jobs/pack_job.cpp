@@ -147,8 +147,9 @@ PackResult make_pack(const Case& c) {
 }
 
 nlohmann::json run_pack_job(const Case& c, const std::filesystem::path& dir) {
-  PackResult r = make_pack(c);
+  // Before computing: the folder's earlier results stop counting now.
   prepare_output_dir(dir);
+  PackResult r = make_pack(c);
   write_resolved_case(dir, c);
   write_json_atomic(dir / "packing.json", pk::packing_to_json(r.packing));
   write_file_atomic(dir / "packing.svg", pk::packing_svg(r.packing));

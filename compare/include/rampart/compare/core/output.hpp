@@ -21,10 +21,13 @@ enum class ExitCode {
   kFailure = 1,       // anything else (I/O, internal errors)
   kInvalidInput = 2,  // the message names the field and the rule
   kSolveFailed = 3,   // infeasible, unbounded, blow-up: the message says which
+  // A sweep's worker found its run folder owned by another live process
+  // (core/folder_lock.hpp) and left it alone; never rampart's own exit code.
+  kFolderOwned = 75,
 };
 
 // Short machine-readable name for error.json: "ok", "failure",
-// "invalid_input", "solve_failed".
+// "invalid_input", "solve_failed", "folder_owned".
 std::string_view exit_code_name(ExitCode code);
 
 // Base of every error the CLI maps to an exit code.
@@ -75,10 +78,14 @@ std::string fnv1a_hex(std::string_view text);
 // "nan", "inf", "-inf").
 std::string format_number(double value);
 
-// Writes `content` to a temporary file in the same directory, flushes it to
-// disk, then renames it over `path`, so readers see the old file or the new
-// one, never a partial one. Throws OutputError naming the failed step; no
-// temporary file is left behind on failure.
+// Writes `content` to a temporary file `.NAME.tmp-PID-N` in the same
+// directory, flushes it to disk, then renames it over `path`, so readers see
+// the old file or the new one, never a partial one. Throws OutputError
+// naming the failed step; no temporary file is left behind on failure (one
+// left by a killed process is removed by the next prepare_output_dir).
+// Test hook: with RAMPART_TEST_PAUSE_BEFORE_RENAME=NAME in the environment,
+// the writer of a file named NAME stops for good with its temporary file
+// written, so a test can kill a run during its final writes.
 void write_file_atomic(const std::filesystem::path& path,
                        std::string_view content);
 
@@ -90,14 +97,31 @@ void write_json_atomic(const std::filesystem::path& path,
 // a run's summary that was never written).
 std::optional<nlohmann::json> read_json_file(const std::filesystem::path& path);
 
-// Creates `dir` (and parents) if needed and removes an error.json left by an
-// earlier failed run, so a folder never shows a success and a failure at
-// once. Throws OutputError if `dir` exists as a non-directory or cannot be
-// created.
-void prepare_output_dir(const std::filesystem::path& dir);
+// What prepare_output_dir does with an earlier run's summary.json.
+enum class EarlierSummary {
+  kRemove,  // a run that writes DIR/summary.json last (every job)
+  kKeep,    // writes beside a run's results without changing them
+};
+
+// The start of a run into `dir` (docs/user-guide.md, "The output folder"):
+// creates it (and parents) if needed, then, before anything else is
+// written, removes the earlier run's completion marker summary.json (unless
+// kKeep), its error.json and the temporary files `.NAME.tmp-PID-N` of
+// writers that are no longer alive. So a folder never shows an old success
+// beside a new failure or new partial files. Throws OutputError if `dir`
+// exists as a non-directory or cannot be created or cleared.
+void prepare_output_dir(const std::filesystem::path& dir,
+                        EarlierSummary earlier = EarlierSummary::kRemove);
+
+// Removes the temporary files of write_file_atomic left in `dir` (not its
+// sub-folders) by writers that died; those of live processes stay.
+// Returns how many it removed.
+int remove_stale_temporaries(const std::filesystem::path& dir);
 
 // Writes DIR/error.json = {"exit_code", "kind", "message", "key"?,
-// "rampart_version"}, creating DIR if needed. Returns the file's path.
+// "rampart_version"}, creating DIR if needed; an earlier summary.json is
+// removed first, so the folder never reads as finished beside its failure.
+// Returns the file's path.
 std::filesystem::path write_error_file(const std::filesystem::path& dir,
                                        ExitCode exit_code,
                                        std::string_view message,
