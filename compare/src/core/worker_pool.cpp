@@ -1,9 +1,11 @@
 #include "rampart/compare/core/worker_pool.hpp"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -25,9 +27,16 @@ ChildTask start_child_task(const std::function<void()>& task) {
   int fds[2];
   if (pipe(fds) != 0) throw OutputError("worker pool: pipe() failed");
   std::fflush(nullptr);  // no buffered output duplicated into the child
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw OutputError("worker pool: fork() failed");
   if (pid == 0) {
+    // A worker dies with its parent (SIGKILL when the forking thread ends),
+    // so a killed sweep or comparison leaves no orphan writing into a
+    // folder a resumed run would clear. A parent that died before prctl()
+    // took effect is seen in getppid().
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent)
+      _exit(static_cast<int>(ExitCode::kFailure));
     close(fds[0]);
     int code = 0;
     try {

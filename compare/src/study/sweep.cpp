@@ -12,6 +12,7 @@
 #include "rampart/base/version.hpp"
 #include "rampart/compare/biaxial/biaxial_study.hpp"
 #include "rampart/compare/core/csv.hpp"
+#include "rampart/compare/core/folder_lock.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "study/study_report.hpp"
 
@@ -222,12 +223,32 @@ std::vector<std::size_t> pending_cases(
   return out_list;
 }
 
+// A run folder is its worker's for the worker's life (DIR/.lock): a sweep
+// resumed while an earlier worker still runs, or a second sweep of the same
+// study, leaves that run alone instead of clearing it under the writer.
+FolderLock own_run_folder(const fs::path& dir) {
+  std::string owner;
+  std::optional<FolderLock> lock = FolderLock::try_take(dir, &owner);
+  if (!lock)
+    throw Error(ExitCode::kFolderOwned,
+                dir.string() + " is owned by live process " +
+                    (owner.empty() ? std::string("?") : owner) +
+                    " (its .lock is held)");
+  // What an earlier, unfinished attempt left goes; the lock file stays.
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end;
+       it.increment(ec))
+    if (it->path().filename() != FolderLock::kFileName) {
+      std::error_code rm;
+      fs::remove_all(it->path(), rm);
+    }
+  return std::move(*lock);
+}
+
 void run_study_case(const StudyCase& c, const fs::path& out,
                     const CaseRunner& run) {
   const fs::path dir = run_dir(out, c);
-  std::error_code ec;
-  fs::remove_all(dir, ec);
-  fs::create_directories(dir);
+  const FolderLock lock = own_run_folder(dir);
   // The scene's progress lines would interleave with the other workers'.
   if (std::freopen((dir / "run.log").c_str(), "w", stderr) == nullptr)
     throw OutputError((dir / "run.log").string() + ": cannot write");
@@ -313,6 +334,14 @@ json run_sweep(const Study& study, const fs::path& out,
       tasks, options.jobs,
       [&](std::size_t t, const TaskOutcome& o) {
         const StudyCase& c = study.cases[todo[t]];
+        if (o.exit_code == static_cast<int>(ExitCode::kFolderOwned)) {
+          // Not this sweep's to run or to record: a later sweep runs it.
+          std::fprintf(stderr, "rampart: sweep: run %s left alone: %s\n",
+                       c.hash.c_str(), o.message.c_str());
+          ++not_started;
+          cost_todo -= c.expected_cost;
+          return;
+        }
         record_run(out, c, o.exit_code, o.message, attempts[t]);
         ++done;
         ++ran;

@@ -67,6 +67,12 @@ json coordinate(const Study& study, const fs::path& out, bool retry_failed,
   std::size_t ran = 0, failed = 0, outstanding = 0;
   const std::size_t total = study.cases.size(), todo = queue.size();
   auto record = [&](std::size_t k, const TaskOutcome& o) {
+    // Another live process owns the run's folder: neither run nor recorded.
+    if (o.exit_code == static_cast<int>(ExitCode::kFolderOwned)) {
+      std::fprintf(stderr, "rampart: sweep: run %s left alone: %s\n",
+                   study.cases[k].hash.c_str(), o.message.c_str());
+      return;
+    }
     // A run whose process died is handed out once more.
     if (o.killed && handed[k] < 2) {
       std::fprintf(stderr,

@@ -2,6 +2,8 @@
 // forked child (its own address space, so Box2D worlds and solver state
 // never meet), at most `jobs` at a time. A task reports through the files
 // it writes; its exit status is its error's exit code (docs/user-guide.md).
+// A worker dies with the thread that forked it (PR_SET_PDEATHSIG, SIGKILL),
+// so killing a parent never leaves an orphan writing into its folder.
 #pragma once
 
 #include <functional>

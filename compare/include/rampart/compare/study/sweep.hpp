@@ -7,7 +7,9 @@
 // for that hash and its summary.json parses; "failed" records the exit
 // code and the error. run.json is written by the process that started the
 // run after the run ended, so a run killed half-way has none and is run
-// again (its folder cleared first).
+// again (its folder cleared first). A run folder belongs to the worker that
+// runs it for the worker's life (DIR/runs/<hash>/.lock, core/folder_lock.hpp);
+// workers die with the process that forked them (core/worker_pool.hpp).
 #pragma once
 
 #include <filesystem>
@@ -41,7 +43,9 @@ using CaseRunner =
     std::function<void(const Case& c, const std::filesystem::path& dir,
                        const std::filesystem::path& study_out)>;
 
-// Runs one case in this process: clears its folder, sends the scene's
+// Runs one case in this process: takes its folder's lock for the run's
+// duration (an Error with ExitCode::kFolderOwned, touching nothing, when
+// another live process holds it), clears the folder, sends the scene's
 // stderr to run.log there, runs the scene with `run`. Throws its errors
 // (for a worker process to turn into its exit code).
 void run_study_case(const StudyCase& c, const std::filesystem::path& out,
@@ -64,7 +68,8 @@ struct SweepOptions {
   std::optional<Shard> shard;  // only this shard's cases; no collect
   bool quiet = false;          // no progress line
   // Asked before each run starts; false leaves it unstarted (no record,
-  // so a later sweep runs it). The summary counts them as "not_started".
+  // so a later sweep runs it). The summary counts them as "not_started",
+  // with the runs whose folder another live process owned.
   std::function<bool(const StudyCase&)> may_start;
   bool collect = true;  // assemble study.csv and the report afterwards
   CaseRunner run_case;  // runs each case; required
