@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -14,6 +16,7 @@
 
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/csv.hpp"
+#include "rampart/compare/core/folder_lock.hpp"
 #include "rampart/compare/core/output.hpp"
 
 namespace rampart::compare {
@@ -163,3 +166,63 @@ TEST_F(OutputTest, ErrorFileRecordsCodeMessageKeyAndVersion) {
 
 }  // namespace
 }  // namespace rampart::compare
+
+// The start of a run (docs/user-guide.md, "The output folder"): the earlier
+// completion marker, error.json and the temporary files of dead writers
+// go; a live writer's temporary file and every other file stay.
+TEST_F(OutputTest, PreparingAFolderClearsTheEarlierMarkerAndDeadTemporaries) {
+  for (const char* name : {"summary.json", "error.json", "series.csv"})
+    write_file_atomic(dir_ / name, "x");
+  // A writer that has exited: a child's pid, reaped.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  const std::string dead = ".summary.json.tmp-" + std::to_string(child) + "-0";
+  const std::string live =
+      ".series.csv.tmp-" + std::to_string(::getpid()) + "-7";
+  for (const std::string& name :
+       {dead, live, std::string(".notes.tmp-x"), std::string(".tmp-1-1")})
+    std::ofstream(dir_ / name) << "partial";
+  prepare_output_dir(dir_);
+  EXPECT_EQ(listing(dir_),
+            (std::vector<std::string>{live, ".notes.tmp-x", ".tmp-1-1",
+                                      "series.csv"}));
+
+  // Writing beside a run's results keeps its marker.
+  write_file_atomic(dir_ / "summary.json", "x");
+  write_file_atomic(dir_ / "error.json", "x");
+  prepare_output_dir(dir_, EarlierSummary::kKeep);
+  EXPECT_TRUE(fs::exists(dir_ / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "error.json"));
+}
+
+// A failure recorded in a folder that held an earlier success: the old
+// summary.json goes before error.json is written.
+TEST_F(OutputTest, AnErrorFileReplacesTheEarlierSummary) {
+  write_file_atomic(dir_ / "summary.json", "{}\n");
+  write_error_file(dir_, SolveError("LP infeasible"));
+  EXPECT_EQ(listing(dir_), std::vector<std::string>{"error.json"});
+  EXPECT_EQ(read_json_file(dir_ / "error.json")->at("exit_code"), 3);
+}
+
+// One owner at a time, even within one process (flock is per open file
+// description); the owner's pid is recorded; the lock goes with its holder.
+TEST_F(OutputTest, AFolderLockHasOneOwnerAndIsReleasedWithIt) {
+  std::string owner;
+  {
+    std::optional<FolderLock> first = FolderLock::try_take(dir_ / "run");
+    ASSERT_TRUE(first);
+    EXPECT_FALSE(FolderLock::try_take(dir_ / "run", &owner));
+    EXPECT_EQ(owner, std::to_string(::getpid()));
+    // A forked child sees the folder owned too.
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(FolderLock::try_take(dir_ / "run") ? 1 : 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  EXPECT_TRUE(FolderLock::try_take(dir_ / "run"));
+  EXPECT_EQ(listing(dir_ / "run"), std::vector<std::string>{".lock"});
+}

@@ -1,0 +1,280 @@
+// The output-folder contract (docs/user-guide.md, "The output folder"),
+// checked by killing runs: summary.json marks a complete run and nothing
+// else does; a run killed during its final writes leaves no summary.json,
+// and the next run into the folder leaves no stale or temporary file; a
+// failed rerun leaves error.json and no earlier summary.json; a sweep's
+// workers die with their parent, a resumed sweep leaves a folder another
+// live process owns alone, and it finishes with the uninterrupted table.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../compare/cli_helpers.hpp"
+
+using namespace rampart_test;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A small DLO wall (a tenth of a second) and eight of them as a study.
+const char* kDloWall = "[scene]\nkind = \"dlo-wall\"\n[dlo]\nnodes = 100\n";
+const char* kStudy = R"([study]
+base = "base.toml"
+set = ["wall.condition=B"]
+[[axis]]
+key = "dlo.phi"
+from = 25
+to = 39
+step = 2
+[[axis]]
+key = "dlo.delta"
+values = [10]
+)";
+
+fs::path case_dir(const std::string& name) {
+  const fs::path d = fresh_dir("contract_" + name);
+  fs::create_directories(d);
+  std::ofstream(d / "base.toml") << kDloWall;
+  std::ofstream(d / "study.toml") << kStudy;
+  return d;
+}
+
+std::set<std::string> listing(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    names.insert(fs::relative(e.path(), dir).string());
+  return names;
+}
+
+// Entries named like write_file_atomic's temporary files.
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> found;
+  for (const std::string& name : listing(dir))
+    if (name.find(".tmp-") != std::string::npos) found.push_back(name);
+  return found;
+}
+
+// `rampart ARGS` started in its own process group, stdout and stderr to
+// /dev/null, with `pause_at` as the test hook of write_file_atomic
+// (RAMPART_TEST_PAUSE_BEFORE_RENAME). Returns its pid.
+pid_t start_rampart(const std::vector<std::string>& args,
+                    const std::string& pause_at) {
+  const pid_t pid = fork();
+  if (pid != 0) {
+    if (pid > 0) setpgid(pid, pid);
+    return pid;
+  }
+  setpgid(0, 0);
+  setenv("RAMPART_TEST_PAUSE_BEFORE_RENAME", pause_at.c_str(), 1);
+  const int null = open("/dev/null", O_WRONLY);
+  dup2(null, 1);
+  dup2(null, 2);
+  std::vector<char*> argv = {const_cast<char*>(RAMPART_BINARY)};
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(RAMPART_BINARY, argv.data());
+  _exit(127);
+}
+
+// Waits up to `limit` for `done`; false if it never held.
+template <class F>
+bool wait_for(F done, std::chrono::seconds limit = std::chrono::seconds(60)) {
+  const auto deadline = Clock::now() + limit;
+  while (!done()) {
+    if (Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// A process that still exists and is not a zombie.
+bool alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), {});
+  if (text.empty()) return false;
+  const std::size_t close = text.rfind(')');
+  return close == std::string::npos || close + 2 >= text.size() ||
+         text[close + 2] != 'Z';
+}
+
+// The processes whose parent is `parent` (from /proc/*/stat).
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> found;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), {});
+    const std::size_t close = text.rfind(')');
+    if (close == std::string::npos) continue;
+    char state = 0;
+    long ppid = 0;
+    if (std::sscanf(text.c_str() + close + 1, " %c %ld", &state, &ppid) == 2 &&
+        ppid == parent)
+      found.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  return found;
+}
+
+std::map<std::string, std::string> run_records(const fs::path& out) {
+  std::map<std::string, std::string> r;
+  for (const auto& e : fs::directory_iterator(out / "runs"))
+    if (fs::exists(e.path() / "run.json"))
+      r[e.path().filename().string()] = read_text(e.path() / "run.json");
+  return r;
+}
+
+}  // namespace
+
+// SIGKILL while each of the last files is half-written (its temporary file
+// complete, the rename not yet done), in a folder an earlier run had
+// finished: no summary.json (the earlier one went at the start), every file
+// under its final name whole; the next run leaves exactly the files of a
+// run into a fresh folder, none of them temporary.
+TEST(OutputContract, AKillDuringTheFinalWritesLeavesNoMarkerAndNothingStale) {
+  const fs::path d = case_dir("final_writes");
+  const std::string base = (d / "base.toml").string();
+  const fs::path fresh = d / "fresh", out = d / "out";
+  ASSERT_EQ(rampart("run " + base + " --out " + fresh.string()).code, 0);
+  const std::set<std::string> complete = listing(fresh);
+  ASSERT_TRUE(complete.count("summary.json"));
+  for (const std::string name : {"case.resolved.toml", "mechanism.json",
+                                 "mechanism.svg", "summary.json"}) {
+    ASSERT_EQ(rampart("run " + base + " --out " + out.string()).code, 0);
+    const pid_t pid = start_rampart({"run", base, "--out", out.string()}, name);
+    ASSERT_GT(pid, 0);
+    const bool paused = wait_for([&] {
+      for (const std::string& t : temporaries(out))
+        if (t.rfind("." + name + ".tmp-", 0) == 0) return true;
+      return false;
+    });
+    kill(-pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    ASSERT_TRUE(paused) << name << ": the run never reached its write";
+    EXPECT_FALSE(fs::exists(out / "summary.json")) << name;
+    EXPECT_EQ(temporaries(out).size(), 1u) << name;
+    for (const std::string& f : listing(out))
+      if (f.size() > 5 && f.substr(f.size() - 5) == ".json" && f[0] != '.')
+        EXPECT_NO_THROW(read_json(out / f)) << name << ": " << f;
+
+    const CliRun next = rampart("run " + base + " --out " + out.string());
+    ASSERT_EQ(next.code, 0) << next.out;
+    EXPECT_EQ(listing(out), complete) << name;
+    EXPECT_TRUE(temporaries(out).empty()) << name;
+  }
+}
+
+// A rerun into a finished folder that fails, by invalid input (exit 2) or
+// a failed solve (exit 3): error.json and no earlier summary.json.
+TEST(OutputContract, AFailedRerunLeavesNoEarlierSummary) {
+  const fs::path d = case_dir("failed_rerun");
+  const std::string base = (d / "base.toml").string();
+  const fs::path out = d / "out";
+  for (const auto& [set, code] : std::vector<std::pair<std::string, int>>{
+           {"--set dlo.nodes=-5", 2},
+           {"--set wall.condition=A --set dlo.phi=50 --set dlo.delta=50", 3}}) {
+    ASSERT_EQ(rampart("run " + base + " --out " + out.string()).code, 0);
+    ASSERT_TRUE(fs::exists(out / "summary.json"));
+    const CliRun r =
+        rampart("run " + base + " " + set + " --out " + out.string());
+    EXPECT_EQ(r.code, code) << set << "\n" << r.out;
+    EXPECT_TRUE(fs::exists(out / "error.json")) << set;
+    EXPECT_FALSE(fs::exists(out / "summary.json")) << set;
+    EXPECT_EQ(read_json(out / "error.json")["exit_code"], code) << set;
+  }
+}
+
+// SIGKILL to a sweep's parent alone while its worker is inside a run: the
+// worker dies too (within seconds), and the resumed sweep runs that case
+// again and ends with the uninterrupted study's table, each case run to
+// its end once.
+TEST(OutputContract, ASweepsWorkerDiesWithItsParentAndTheResumeMatches) {
+  const fs::path d = case_dir("sweep_parent");
+  const std::string study = (d / "study.toml").string();
+  ASSERT_EQ(
+      rampart("sweep " + study + " --jobs 1 --out " + (d / "whole").string())
+          .code,
+      0);
+  const fs::path out = d / "killed";
+  const pid_t parent = start_rampart(
+      {"sweep", study, "--jobs", "1", "--out", out.string()}, "summary.json");
+  ASSERT_GT(parent, 0);
+  std::vector<pid_t> workers;
+  const bool paused = wait_for([&] {
+    if (!fs::exists(out / "runs")) return false;
+    workers = children_of(parent);
+    return !workers.empty() && !temporaries(out / "runs").empty();
+  });
+  kill(parent, SIGKILL);  // the parent only, as a scheduler might
+  waitpid(parent, nullptr, 0);
+  ASSERT_TRUE(paused) << "the worker never reached its summary";
+  ASSERT_EQ(workers.size(), 1u);
+  const bool died =
+      wait_for([&] { return !alive(workers[0]); }, std::chrono::seconds(10));
+  if (!died) kill(workers[0], SIGKILL);
+  EXPECT_TRUE(died) << "worker " << workers[0] << " outlived its parent";
+  EXPECT_TRUE(run_records(out).empty());
+
+  const CliRun resumed =
+      rampart("sweep " + study + " --jobs 2 --out " + out.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(read_text(out / "study.csv"), read_text(d / "whole" / "study.csv"));
+  const auto records = run_records(out);
+  EXPECT_EQ(records.size(), 8u);
+  for (const auto& [hash, text] : records)
+    EXPECT_NE(text.find("\"attempt\": 1"), std::string::npos) << hash;
+  EXPECT_TRUE(temporaries(out).empty());
+}
+
+// A run folder whose lock a live process holds (here this test, standing
+// for a worker of another sweep) is left as it is by a sweep, which says
+// so and runs the rest; once the lock is free, the next sweep runs it and
+// the table is the uninterrupted one.
+TEST(OutputContract, AResumedSweepLeavesAFolderALiveWorkerOwnsAlone) {
+  const fs::path d = case_dir("owned");
+  const std::string study = (d / "study.toml").string();
+  const fs::path out = d / "out";
+  ASSERT_EQ(rampart("sweep " + study + " --jobs 2 --out " + out.string()).code,
+            0);
+  const std::string whole = read_text(out / "study.csv");
+  const fs::path run = fs::directory_iterator(out / "runs")->path();
+  fs::remove(run / "run.json");  // pending again
+  std::ofstream(run / "in_progress") << "written by the owner";
+  const int fd = open((run / ".lock").c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+
+  const CliRun busy =
+      rampart("sweep " + study + " --jobs 2 --out " + out.string());
+  EXPECT_EQ(busy.code, 0) << busy.out;
+  EXPECT_NE(busy.out.find(run.filename().string() + " left alone"),
+            std::string::npos)
+      << busy.out;
+  EXPECT_NE(busy.out.find("owned by live process"), std::string::npos);
+  EXPECT_TRUE(fs::exists(run / "in_progress"));
+  EXPECT_FALSE(fs::exists(run / "run.json"));
+  EXPECT_EQ(run_records(out).size(), 7u);
+
+  close(fd);
+  const CliRun after =
+      rampart("sweep " + study + " --jobs 2 --out " + out.string());
+  ASSERT_EQ(after.code, 0) << after.out;
+  EXPECT_FALSE(fs::exists(run / "in_progress"));
+  EXPECT_EQ(read_text(out / "study.csv"), whole);
+  EXPECT_EQ(run_records(out).size(), 8u);
+}
