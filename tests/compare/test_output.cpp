@@ -164,9 +164,6 @@ TEST_F(OutputTest, ErrorFileRecordsCodeMessageKeyAndVersion) {
   EXPECT_EQ(listing(out), std::vector<std::string>{"error.json"});
 }
 
-}  // namespace
-}  // namespace rampart::compare
-
 // The start of a run (docs/user-guide.md, "The output folder"): the earlier
 // completion marker, error.json and the temporary files of dead writers
 // go; a live writer's temporary file and every other file stay.
@@ -187,7 +184,7 @@ TEST_F(OutputTest, PreparingAFolderClearsTheEarlierMarkerAndDeadTemporaries) {
     std::ofstream(dir_ / name) << "partial";
   prepare_output_dir(dir_);
   EXPECT_EQ(listing(dir_),
-            (std::vector<std::string>{live, ".notes.tmp-x", ".tmp-1-1",
+            (std::vector<std::string>{".notes.tmp-x", live, ".tmp-1-1",
                                       "series.csv"}));
 
   // Writing beside a run's results keeps its marker.
@@ -226,3 +223,6 @@ TEST_F(OutputTest, AFolderLockHasOneOwnerAndIsReleasedWithIt) {
   EXPECT_TRUE(FolderLock::try_take(dir_ / "run"));
   EXPECT_EQ(listing(dir_ / "run"), std::vector<std::string>{".lock"});
 }
+
+}  // namespace
+}  // namespace rampart::compare
