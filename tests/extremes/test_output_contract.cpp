@@ -179,23 +179,33 @@ TEST(OutputContract, AKillDuringTheFinalWritesLeavesNoMarkerAndNothingStale) {
   }
 }
 
-// A rerun into a finished folder that fails, by invalid input (exit 2) or
-// a failed solve (exit 3): error.json and no earlier summary.json.
+// A rerun into a finished folder that fails, by invalid input (exit 2), a
+// failed solve (exit 3) or a full disk (exit 1: files limited to 2 KiB,
+// SIGXFSZ ignored, so the write fails with EFBIG as on a full file system):
+// error.json and no earlier summary.json, and no temporary file.
 TEST(OutputContract, AFailedRerunLeavesNoEarlierSummary) {
   const fs::path d = case_dir("failed_rerun");
   const std::string base = (d / "base.toml").string();
   const fs::path out = d / "out";
-  for (const auto& [set, code] : std::vector<std::pair<std::string, int>>{
-           {"--set dlo.nodes=-5", 2},
-           {"--set wall.condition=A --set dlo.phi=50 --set dlo.delta=50", 3}}) {
+  const std::string full = "trap '' XFSZ; ulimit -f 2; exec ";
+  struct Rerun {
+    std::string shell, set;
+    int code;
+  };
+  for (const Rerun& r : std::vector<Rerun>{
+           {"", "--set dlo.nodes=-5", 2},
+           {"", "--set wall.condition=A --set dlo.phi=50 --set dlo.delta=50",
+            3},
+           {full, "", 1}}) {
     ASSERT_EQ(rampart("run " + base + " --out " + out.string()).code, 0);
     ASSERT_TRUE(fs::exists(out / "summary.json"));
-    const CliRun r =
-        rampart("run " + base + " " + set + " --out " + out.string());
-    EXPECT_EQ(r.code, code) << set << "\n" << r.out;
-    EXPECT_TRUE(fs::exists(out / "error.json")) << set;
-    EXPECT_FALSE(fs::exists(out / "summary.json")) << set;
-    EXPECT_EQ(read_json(out / "error.json")["exit_code"], code) << set;
+    const CliRun run = run_command(
+        r.shell, "run " + base + " " + r.set + " --out " + out.string());
+    EXPECT_EQ(run.code, r.code) << r.shell << r.set << "\n" << run.out;
+    EXPECT_TRUE(fs::exists(out / "error.json")) << r.set;
+    EXPECT_FALSE(fs::exists(out / "summary.json")) << r.set;
+    EXPECT_EQ(read_json(out / "error.json")["exit_code"], r.code) << r.set;
+    EXPECT_TRUE(temporaries(out).empty()) << r.set;
   }
 }
 
