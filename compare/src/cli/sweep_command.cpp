@@ -28,7 +28,8 @@ struct SweepArgs {
 // DIR/sweep.sbatch: the study as a Slurm job array of this binary.
 void emit_slurm(const rc::Study& study, const SweepArgs& a) {
   const fs::path dir = a.out;
-  rc::prepare_output_dir(dir);
+  // A script beside the study's results does not change them.
+  rc::prepare_output_dir(dir, rc::EarlierSummary::kKeep);
   fs::create_directories(dir / "slurm");
   const fs::path script = dir / "sweep.sbatch";
   rc::write_file_atomic(script,
