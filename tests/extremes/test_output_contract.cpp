@@ -46,7 +46,9 @@ values = [10]
 )";
 
 fs::path case_dir(const std::string& name) {
-  const fs::path d = fresh_dir("contract_" + name);
+  // The pid keeps concurrent runs of this suite out of each other's way.
+  const fs::path d =
+      fresh_dir("contract_" + name + "_" + std::to_string(getpid()));
   fs::create_directories(d);
   std::ofstream(d / "base.toml") << kDloWall;
   std::ofstream(d / "study.toml") << kStudy;
@@ -177,6 +179,7 @@ TEST(OutputContract, AKillDuringTheFinalWritesLeavesNoMarkerAndNothingStale) {
     EXPECT_EQ(listing(out), complete) << name;
     EXPECT_TRUE(temporaries(out).empty()) << name;
   }
+  fs::remove_all(d);  // kept when a fatal assertion ends the test early
 }
 
 // A rerun into a finished folder that fails, by invalid input (exit 2), a
@@ -207,6 +210,7 @@ TEST(OutputContract, AFailedRerunLeavesNoEarlierSummary) {
     EXPECT_EQ(read_json(out / "error.json")["exit_code"], r.code) << r.set;
     EXPECT_TRUE(temporaries(out).empty()) << r.set;
   }
+  fs::remove_all(d);  // kept when a fatal assertion ends the test early
 }
 
 // SIGKILL to a sweep's parent alone while its worker is inside a run: the
@@ -249,6 +253,7 @@ TEST(OutputContract, ASweepsWorkerDiesWithItsParentAndTheResumeMatches) {
   for (const auto& [hash, text] : records)
     EXPECT_NE(text.find("\"attempt\": 1"), std::string::npos) << hash;
   EXPECT_TRUE(temporaries(out).empty());
+  fs::remove_all(d);  // kept when a fatal assertion ends the test early
 }
 
 // A run folder whose lock a live process holds (here this test, standing
@@ -287,4 +292,5 @@ TEST(OutputContract, AResumedSweepLeavesAFolderALiveWorkerOwnsAlone) {
   EXPECT_FALSE(fs::exists(run / "in_progress"));
   EXPECT_EQ(read_text(out / "study.csv"), whole);
   EXPECT_EQ(run_records(out).size(), 8u);
+  fs::remove_all(d);  // kept when a fatal assertion ends the test early
 }
