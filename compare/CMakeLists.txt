@@ -23,7 +23,9 @@ add_library(rampart_compare STATIC
   src/case/case_schema.cpp
   src/case/presets.cpp
   src/core/csv.cpp
+  src/core/out_dir_check.cpp
   src/core/output.cpp
+  src/core/scene_plan.cpp
   src/core/statistics.cpp
   src/core/worker_pool.cpp
   src/figures/cairo_render.cpp
@@ -43,15 +45,18 @@ add_library(rampart_compare STATIC
   src/jobs/voronoi_backfill.cpp
   src/pipeline/compare_figures.cpp
   src/pipeline/compare_job.cpp
+  src/pipeline/compare_plan.cpp
   src/pipeline/dem_seeds.cpp
   src/pipeline/friction_series.cpp
   src/pipeline/run_scene.cpp
+  src/pipeline/scene_plan.cpp
   src/study/study.cpp
   src/study/study_report.cpp
   src/study/sweep.cpp
   src/study/sweep_mpi.cpp
   src/tradeoff/tradeoff.cpp
   src/tradeoff/tradeoff_knobs.cpp
+  src/tradeoff/tradeoff_plan.cpp
   src/tradeoff/tradeoff_tables.cpp
 )
 target_include_directories(rampart_compare

@@ -132,6 +132,12 @@ int biaxial_deposit_count(const BiaxialSceneOptions& o, double d,
   return deposit_count(W, fill, mean_area);
 }
 
+int biaxial_generated_particles(const BiaxialSceneOptions& o) {
+  return generated_count(o.shape_options(), [&o](double d, double mean_area) {
+    return biaxial_deposit_count(o, d, mean_area);
+  });
+}
+
 packing::Rect biaxial_in_situ_domain(const BiaxialSceneOptions& o, double d) {
   const double W = o.biaxial.width_particles * d;
   return {0.0, 0.0, W, 2.0 * W};

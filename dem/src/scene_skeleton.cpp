@@ -48,6 +48,13 @@ int deposit_count(double width, double depth, double mean_area) {
       std::ceil(kCountMargin * width * depth * kSolidFraction / mean_area));
 }
 
+int generated_count(const packing::ShapeOptions& shapes,
+                    const std::function<int(double, double)>& count) {
+  const packing::ParticleList sample =
+      packing::make_particles(kSampleShapes, shapes);
+  return count(mean_diameter(sample), packing::mean_particle_area(sample));
+}
+
 RunStatus scene_shapes(const std::optional<SceneBackfill>& backfill,
                        const packing::ShapeOptions& shapes,
                        const std::function<int(double, double)>& count,

@@ -75,6 +75,12 @@ double mean_diameter(const packing::ParticleList& particles);
 // an assumed solid fraction of 0.8, plus 5 %.
 int deposit_count(double width, double depth, double mean_area);
 
+// How many generated shapes a scene without a backfill makes: `count` of
+// the sample's mean bounding diameter and mean area, as scene_shapes
+// computes it (the same sample, so the same number).
+int generated_count(const packing::ShapeOptions& shapes,
+                    const std::function<int(double, double)>& count);
+
 // The particles a scene starts from.
 struct SceneShapes {
   // In-situ backfills moved so that the domain's lower-left corner is at

@@ -130,6 +130,13 @@ int wall_deposit_count(const WallSceneOptions& options, double d,
   return deposit_count(W, fill, mean_area);
 }
 
+int wall_generated_particles(const WallSceneOptions& options) {
+  return generated_count(options.shape_options(),
+                         [&options](double d, double mean_area) {
+                           return wall_deposit_count(options, d, mean_area);
+                         });
+}
+
 packing::Rect wall_in_situ_domain(const WallSceneOptions& options, double d) {
   const double H = options.wall.height_particles * d;
   const double base =

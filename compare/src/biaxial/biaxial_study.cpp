@@ -216,13 +216,37 @@ BiaxialStudyRun read_biaxial_run(const fs::path& dir) {
   return r;
 }
 
-json run_biaxial_study(const std::vector<fs::path>& dirs, const fs::path& out) {
+namespace {
+
+// Every run folder read and checked, before anything is computed.
+std::vector<BiaxialStudyRun> read_study_runs(
+    const std::vector<fs::path>& dirs) {
   if (dirs.empty())
     throw InputError(
         "no run folders given; name one or more folders "
         "written by `rampart dem biaxial`");
   std::vector<BiaxialStudyRun> runs;
   for (const fs::path& d : dirs) runs.push_back(read_biaxial_run(d));
+  return runs;
+}
+
+}  // namespace
+
+ScenePlan plan_biaxial_study(const std::vector<fs::path>& dirs) {
+  const std::vector<BiaxialStudyRun> runs = read_study_runs(dirs);
+  ScenePlan plan;
+  plan.scene = "biaxial-study";
+  plan.check(
+      "every run folder: a finished biaxial run (summary.json, "
+      "series.csv)");
+  for (const fs::path& d : dirs) plan.inputs.push_back(d.string());
+  plan.add_cost("runs", static_cast<double>(runs.size()), "runs",
+                "the folders given, each read once");
+  return plan;
+}
+
+json run_biaxial_study(const std::vector<fs::path>& dirs, const fs::path& out) {
+  const std::vector<BiaxialStudyRun> runs = read_study_runs(dirs);
 
   // Seed replicates, in order of first appearance.
   std::vector<GroupKey> order;

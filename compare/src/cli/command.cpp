@@ -1,5 +1,7 @@
 #include "cli/command.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "rampart/compare/case/default_case.hpp"
@@ -31,17 +33,88 @@ CLI::Option* add_json_flag(CLI::App* app, bool* json) {
   return app->add_flag("--json", *json, "print the summary JSON on stdout");
 }
 
+CLI::Option* add_dry_run_flag(CLI::App* app, bool* dry_run) {
+  return app->add_flag(
+      "--dry-run", *dry_run,
+      "make every check a run makes (case, scene rules, inputs, the output "
+      "folder), print the plan and its predicted cost, compute nothing, "
+      "write nothing");
+}
+
 void add_case_file_options(CLI::App* app, CaseFileArgs* args) {
   app->add_option("--case", args->case_path, "case file (TOML)")->required();
   add_set_option(app, &args->overrides);
   add_out_option(app, &args->out)->required();
   add_json_flag(app, &args->json);
+  add_dry_run_flag(app, &args->dry_run);
 }
 
 rc::Case load_case_or_default(const std::string& path,
                               const std::vector<std::string>& overrides) {
   return path.empty() ? rc::load_case_string(rampart::kDefaultCase, overrides)
                       : rc::load_case_file(path, overrides);
+}
+
+namespace {
+
+// A count as a reader takes it in: whole numbers in full up to 10^9, four
+// significant digits beyond and for fractions.
+std::string count_text(double value) {
+  char text[32];
+  if (value == std::floor(value) && std::fabs(value) < 1e9)
+    std::snprintf(text, sizeof text, "%.0f", value);
+  else
+    std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+}  // namespace
+
+std::optional<fs::path> error_dir(const fs::path& out, bool dry_run) {
+  if (dry_run) return std::nullopt;
+  return out;
+}
+
+void plan_or_run(const std::string& command, const fs::path& out, bool dry_run,
+                 bool json, const std::function<rc::ScenePlan()>& plan,
+                 const std::function<void()>& run) {
+  const rc::OutDirCheck folder = rc::check_out_dir(out);
+  if (!dry_run) {
+    run();
+    return;
+  }
+  report_plan(command, plan(), folder, json);
+}
+
+void report_plan(const std::string& command, const rc::ScenePlan& plan,
+                 const rc::OutDirCheck& out, bool json) {
+  nlohmann::json folder = {{"path", out.dir.string()}, {"exists", out.exists}};
+  if (!out.exists) folder["created_in"] = out.existing.string();
+  if (json) {
+    nlohmann::json j = plan;
+    j["checked"].insert(j["checked"].begin(),
+                        "the case and every option against the schema");
+    j["dry_run"] = true;
+    j["command"] = command;
+    j["out"] = folder;
+    std::cout << j.dump(2) << "\n";
+  }
+  std::cerr << "rampart: dry run of `" << command << "` (scene " << plan.scene
+            << "): every check passed; nothing computed, nothing written\n";
+  std::cerr << "rampart:   checked: the case and every option against the "
+               "schema\n";
+  for (const std::string& c : plan.checked)
+    std::cerr << "rampart:   checked: " << c << "\n";
+  for (const std::string& in : plan.inputs)
+    std::cerr << "rampart:   reads: " << in << "\n";
+  std::cerr << "rampart:   output folder: " << out.dir.string()
+            << (out.exists
+                    ? " (exists, writable)"
+                    : " (to be created in " + out.existing.string() + ")")
+            << "\n";
+  for (const rc::PlanCost& c : plan.cost)
+    std::cerr << "rampart:   cost: " << c.name << " = " << count_text(c.value)
+              << " " << c.unit << " (" << c.how << ")\n";
 }
 
 void report(const nlohmann::json& summary, const fs::path& dir, bool json) {

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/out_dir_check.hpp"
+#include "rampart/compare/core/scene_plan.hpp"
 
 namespace rampart::cli {
 
@@ -40,12 +42,16 @@ CLI::Option* add_set_option(CLI::App* app, std::vector<std::string>* set);
 // --json: the summary on stdout.
 CLI::Option* add_json_flag(CLI::App* app, bool* json);
 
+// --dry-run: every check the run would make, the plan, and nothing
+// computed or written (docs/user-guide.md, "Checking a run first").
+CLI::Option* add_dry_run_flag(CLI::App* app, bool* dry_run);
+
 // The options of a scene run from a case file: --case F (required),
-// --set k=v..., --out DIR (required), --json, in that order.
+// --set k=v..., --out DIR (required), --json, --dry-run, in that order.
 struct CaseFileArgs {
   std::string case_path, out;
   std::vector<std::string> overrides;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 void add_case_file_options(CLI::App* app, CaseFileArgs* args);
 
@@ -53,6 +59,27 @@ void add_case_file_options(CLI::App* app, CaseFileArgs* args);
 // default comparison (cases/compare.toml).
 compare::Case load_case_or_default(const std::string& path,
                                    const std::vector<std::string>& overrides);
+
+// Where a failure leaves error.json: `out`, or nowhere on a dry run (it
+// writes nothing, not even its error).
+std::optional<std::filesystem::path> error_dir(const std::filesystem::path& out,
+                                               bool dry_run);
+
+// What a computing command does once its arguments are read: `out` is
+// checked (an unusable folder stops it before anything is computed);
+// then with --dry-run the plan is printed (stderr; with --json also on
+// stdout) and nothing runs, otherwise `run` runs (each job makes its
+// plan's checks itself before it computes).
+void plan_or_run(const std::string& command, const std::filesystem::path& out,
+                 bool dry_run, bool json,
+                 const std::function<compare::ScenePlan()>& plan,
+                 const std::function<void()>& run);
+
+// The plan of a dry run: human lines on stderr; with --json the same as
+// JSON on stdout ({"dry_run": true, "command", "out", and the plan's
+// fields}).
+void report_plan(const std::string& command, const compare::ScenePlan& plan,
+                 const compare::OutDirCheck& out, bool json);
 
 // The summary on stdout when --json was given; the folder on stderr.
 void report(const nlohmann::json& summary, const std::filesystem::path& dir,

@@ -6,6 +6,7 @@
 #include "cli/case_options.hpp"
 #include "cli/commands.hpp"
 #include "rampart/compare/pipeline/compare_job.hpp"
+#include "rampart/compare/pipeline/scene_plan.hpp"
 
 namespace rampart::cli {
 namespace {
@@ -17,7 +18,7 @@ struct CompareArgs {
   std::vector<std::string> overrides;
   CaseOptionValues options;  // --seeds
   int jobs = 0;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 void run_compare(const CompareArgs& a) {
@@ -30,8 +31,16 @@ void run_compare(const CompareArgs& a) {
   compare::CompareRunOptions o;
   o.jobs = a.jobs;
   o.cache = a.cache;
-  report(compare::run_compare_job(c, dir, o), dir, a.json);
-  std::cerr << "rampart: report: " << (dir / "report.html").string() << "\n";
+  // The cache is written too: a given one must be usable as well.
+  if (!a.cache.empty()) (void)compare::check_out_dir(a.cache, "--cache");
+  plan_or_run(
+      "compare", dir, a.dry_run, a.json,
+      [&] { return compare::plan_compare_job(c, dir, o); },
+      [&] {
+        report(compare::run_compare_job(c, dir, o), dir, a.json);
+        std::cerr << "rampart: report: " << (dir / "report.html").string()
+                  << "\n";
+      });
 }
 
 }  // namespace
@@ -51,7 +60,9 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("--cache", a->cache,
                   "folder of cached biaxial runs (default OUT/cache)");
   add_json_flag(cmd, &a->json);
-  return {cmd, [a] { return fs::path(a->out); }, [a] { run_compare(*a); }};
+  add_dry_run_flag(cmd, &a->dry_run);
+  return {cmd, [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_compare(*a); }};
 }
 
 }  // namespace rampart::cli

@@ -11,7 +11,7 @@ namespace {
 struct BiaxialStudyArgs {
   std::vector<std::string> runs;
   std::string out;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 }  // namespace
@@ -26,11 +26,18 @@ Command add_biaxial_study_command(CLI::App& dem) {
       ->required();
   add_out_option(study, &a->out)->required();
   add_json_flag(study, &a->json);
-  return {study, [a] { return std::filesystem::path(a->out); },
+  add_dry_run_flag(study, &a->dry_run);
+  return {study, [a] { return error_dir(a->out, a->dry_run); },
           [a] {
             const std::vector<std::filesystem::path> runs(a->runs.begin(),
                                                           a->runs.end());
-            report(compare::run_biaxial_study(runs, a->out), a->out, a->json);
+            plan_or_run(
+                "dem biaxial-study", a->out, a->dry_run, a->json,
+                [&runs] { return compare::plan_biaxial_study(runs); },
+                [&] {
+                  report(compare::run_biaxial_study(runs, a->out), a->out,
+                         a->json);
+                });
           }};
 }
 

@@ -13,12 +13,17 @@ Command add_dem_wall_command(CLI::App& dem) {
       "wall",
       "retaining-wall DEM test: series.csv, summary.json, snapshots.json");
   add_case_file_options(wall, a.get());
-  return {wall, [a] { return std::filesystem::path(a->out); },
+  return {wall, [a] { return error_dir(a->out, a->dry_run); },
           [a] {
             compare::Case c =
                 compare::load_case_file(a->case_path, a->overrides);
             c.set("scene.kind", std::string("wall"));
-            report(compare::run_dem_wall_job(c, a->out), a->out, a->json);
+            plan_or_run(
+                "dem wall", a->out, a->dry_run, a->json,
+                [&c] { return compare::plan_dem_wall_job(c); },
+                [&] {
+                  report(compare::run_dem_wall_job(c, a->out), a->out, a->json);
+                });
           }};
 }
 

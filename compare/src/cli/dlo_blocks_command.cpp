@@ -13,7 +13,7 @@ namespace {
 struct DloBlocksArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 void run_dlo_blocks(const DloBlocksArgs& a) {
@@ -22,7 +22,10 @@ void run_dlo_blocks(const DloBlocksArgs& a) {
     c.set("scene.kind", std::string("dlo-blocks"));
     apply_case_options("dlo blocks", a.options, &c);
     c.validate();
-    report(compare::run_dlo_blocks_job(c, a.out), a.out, a.json);
+    plan_or_run(
+        "dlo blocks", a.out, a.dry_run, a.json,
+        [&c] { return compare::plan_dlo_blocks_job(c); },
+        [&] { report(compare::run_dlo_blocks_job(c, a.out), a.out, a.json); });
   } catch (const compare::InputError& e) {
     throw with_option_names("dlo blocks", e);
   }
@@ -39,7 +42,8 @@ Command add_dlo_blocks_command(CLI::App& dlo) {
   add_case_options(blocks, "dlo blocks", &a->options);
   add_out_option(blocks, &a->out)->required();
   add_json_flag(blocks, &a->json);
-  return {blocks, [a] { return std::filesystem::path(a->out); },
+  add_dry_run_flag(blocks, &a->dry_run);
+  return {blocks, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_blocks(*a); }};
 }
 

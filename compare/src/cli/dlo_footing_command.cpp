@@ -13,7 +13,7 @@ namespace {
 struct DloFootingArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 void run_dlo_footing(const DloFootingArgs& a) {
@@ -22,7 +22,10 @@ void run_dlo_footing(const DloFootingArgs& a) {
     c.set("scene.kind", std::string("dlo-footing"));
     apply_case_options("dlo footing", a.options, &c);
     c.validate();
-    report(compare::run_dlo_footing_job(c, a.out), a.out, a.json);
+    plan_or_run(
+        "dlo footing", a.out, a.dry_run, a.json,
+        [&c] { return compare::plan_dlo_footing_job(c); },
+        [&] { report(compare::run_dlo_footing_job(c, a.out), a.out, a.json); });
   } catch (const compare::InputError& e) {
     throw with_option_names("dlo footing", e);
   }
@@ -37,7 +40,8 @@ Command add_dlo_footing_command(CLI::App& dlo) {
   add_case_options(footing, "dlo footing", &a->options);
   add_out_option(footing, &a->out)->required();
   add_json_flag(footing, &a->json);
-  return {footing, [a] { return std::filesystem::path(a->out); },
+  add_dry_run_flag(footing, &a->dry_run);
+  return {footing, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_footing(*a); }};
 }
 

@@ -13,7 +13,7 @@ namespace {
 struct DloWallArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 // The case file's 0 ("from the wall") is no value to type: on the command
@@ -45,7 +45,11 @@ compare::Case dlo_wall_case(const DloWallArgs& a) {
 
 void run_dlo_wall(const DloWallArgs& a) {
   try {
-    report(compare::run_dlo_wall_job(dlo_wall_case(a), a.out), a.out, a.json);
+    const compare::Case c = dlo_wall_case(a);
+    plan_or_run(
+        "dlo wall", a.out, a.dry_run, a.json,
+        [&c] { return compare::plan_dlo_wall_job(c); },
+        [&] { report(compare::run_dlo_wall_job(c, a.out), a.out, a.json); });
   } catch (const compare::InputError& e) {
     throw with_option_names("dlo wall", e);
   }
@@ -61,7 +65,8 @@ Command add_dlo_wall_command(CLI::App& dlo) {
   wall->get_option("--adaptive")->excludes(wall->get_option("--full"));
   add_out_option(wall, &a->out)->required();
   add_json_flag(wall, &a->json);
-  return {wall, [a] { return std::filesystem::path(a->out); },
+  add_dry_run_flag(wall, &a->dry_run);
+  return {wall, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_wall(*a); }};
 }
 

@@ -13,7 +13,7 @@ namespace {
 struct PackArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 void run_pack(const PackArgs& a) {
@@ -22,7 +22,10 @@ void run_pack(const PackArgs& a) {
     c.set("scene.kind", std::string("pack"));
     apply_case_options("pack", a.options, &c);
     c.validate();
-    report(compare::run_pack_job(c, a.out), a.out, a.json);
+    plan_or_run(
+        "pack", a.out, a.dry_run, a.json,
+        [&c] { return compare::plan_pack_job(c); },
+        [&] { report(compare::run_pack_job(c, a.out), a.out, a.json); });
   } catch (const compare::InputError& e) {
     throw with_option_names("pack", e);
   }
@@ -40,7 +43,8 @@ Command add_pack_command(CLI::App& app) {
       ->excludes(pack->get_option("--imc-circularity"));
   add_out_option(pack, &a->out)->required();
   add_json_flag(pack, &a->json);
-  return {pack, [a] { return std::filesystem::path(a->out); },
+  add_dry_run_flag(pack, &a->dry_run);
+  return {pack, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_pack(*a); }};
 }
 

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "rampart/compare/case/default_case.hpp"
 #include "rampart/compare/pipeline/run_scene.hpp"
+#include "rampart/compare/pipeline/scene_plan.hpp"
 
 namespace rampart::cli {
 namespace {
@@ -16,7 +17,7 @@ struct RunArgs {
   std::string case_path;  // empty: the built-in default comparison
   std::string out;        // empty: out/<case name>
   std::vector<std::string> overrides;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 fs::path out_dir_of(const RunArgs& a) {
@@ -30,10 +31,16 @@ fs::path out_dir_of(const RunArgs& a) {
 void run_case(const RunArgs& a) {
   const fs::path dir = out_dir_of(a);
   const compare::Case c = load_case_or_default(a.case_path, a.overrides);
-  const nlohmann::json s = compare::run_scene(c, dir);
-  report(s, dir, a.json);
-  if (s.value("scene", "") == "compare")
-    std::cerr << "rampart: report: " << (dir / "report.html").string() << "\n";
+  plan_or_run(
+      "run", dir, a.dry_run, a.json,
+      [&] { return compare::plan_scene(c, dir); },
+      [&] {
+        const nlohmann::json s = compare::run_scene(c, dir);
+        report(s, dir, a.json);
+        if (s.value("scene", "") == "compare")
+          std::cerr << "rampart: report: " << (dir / "report.html").string()
+                    << "\n";
+      });
 }
 
 }  // namespace
@@ -48,7 +55,9 @@ Command add_run_command(CLI::App& app) {
   add_out_option(run, &a->out, "output folder (default out/<case name>)");
   add_set_option(run, &a->overrides);
   add_json_flag(run, &a->json);
-  return {run, [a] { return out_dir_of(*a); }, [a] { run_case(*a); }};
+  add_dry_run_flag(run, &a->dry_run);
+  return {run, [a] { return error_dir(out_dir_of(*a), a->dry_run); },
+          [a] { run_case(*a); }};
 }
 
 }  // namespace rampart::cli

@@ -2,12 +2,14 @@
 //   [--shard i/n | --collect | --emit-slurm | --mpi] [--json]:
 // a parameter study, run here, by MPI ranks or as a Slurm job array, each
 // case with the pipeline's runner.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/pipeline/run_scene.hpp"
+#include "rampart/compare/pipeline/scene_plan.hpp"
 #include "rampart/compare/study/study.hpp"
 #include "rampart/compare/study/sweep.hpp"
 #include "rampart/compare/study/sweep_mpi.hpp"
@@ -22,8 +24,68 @@ struct SweepArgs {
   std::string study, out, shard;
   int jobs = 0;
   bool retry_failed = false, collect = false, emit_slurm = false, mpi = false,
-       json = false;
+       json = false, dry_run = false;
 };
+
+// The cases this invocation runs: the shard's, or all of them.
+std::vector<std::size_t> cases_to_run(const rc::Study& study,
+                                      const SweepArgs& a) {
+  if (!a.shard.empty())
+    return rc::shard_cases(study.cases.size(), rc::parse_shard(a.shard));
+  std::vector<std::size_t> all(study.cases.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  return all;
+}
+
+// The study's plan: each case planned as its run would plan it (a
+// refused case is named by its hash and axis values), the costs summed.
+// With --collect nothing runs, so only the study file is checked.
+rc::ScenePlan plan_study(const rc::Study& study, const SweepArgs& a) {
+  rc::ScenePlan plan;
+  plan.scene = "sweep";
+  plan.inputs = {study.file.string(), study.base.string()};
+  plan.check("the study file: every field, " +
+             std::to_string(study.cases.size()) + " cases against the schema");
+  if (a.collect) return plan;
+  const std::vector<std::size_t> cases = cases_to_run(study, a);
+  const fs::path dir = a.out;
+  rc::CompareRunOptions o;
+  o.jobs = 1;
+  o.cache = dir / "cache";
+  rc::ScenePlan sum;
+  for (const std::size_t k : cases) {
+    const rc::StudyCase& sc = study.cases[k];
+    rc::ScenePlan p;
+    try {
+      p = rc::plan_scene(sc.resolved, dir / "runs" / sc.hash, o);
+    } catch (const rc::InputError& e) {
+      std::string values;
+      for (const std::string& v : sc.values)
+        values += (values.empty() ? "" : ", ") + v;
+      throw rc::InputError("case " + sc.hash + " (" + values + "): " + e.what(),
+                           e.key());
+    }
+    for (const rc::PlanCost& c : p.cost) {
+      auto same = std::find_if(
+          sum.cost.begin(), sum.cost.end(),
+          [&c](const rc::PlanCost& s) { return s.name == c.name; });
+      if (same == sum.cost.end())
+        sum.cost.push_back(
+            {c.name, c.value, c.unit, "summed over the cases: " + c.how});
+      else
+        same->value += c.value;
+    }
+    for (const std::string& in : p.inputs) sum.inputs.push_back(in);
+  }
+  plan.check("every case's own checks, as its run makes them (" +
+             std::to_string(cases.size()) + " to run here)");
+  plan.add_cost("runs", static_cast<double>(cases.size()), "runs",
+                a.shard.empty() ? "every case of the study (finished ones "
+                                  "are skipped when the sweep resumes)"
+                                : "the cases of shard " + a.shard);
+  plan.append(sum, "");
+  return plan;
+}
 
 // DIR/sweep.sbatch: the study as a Slurm job array of this binary.
 void emit_slurm(const rc::Study& study, const SweepArgs& a) {
@@ -40,9 +102,22 @@ void emit_slurm(const rc::Study& study, const SweepArgs& a) {
             << study.cases.size() << " cases)\n";
 }
 
+void run_study(const rc::Study& study, const SweepArgs& a);
+
 void run_sweep(const SweepArgs& a) {
   const fs::path dir = a.out;
   const rc::Study study = rc::load_study(a.study);
+  plan_or_run(
+      "sweep", dir, a.dry_run, a.json, [&] { return plan_study(study, a); },
+      [&] {
+        // Every case's checks before the first one runs.
+        (void)plan_study(study, a);
+        run_study(study, a);
+      });
+}
+
+void run_study(const rc::Study& study, const SweepArgs& a) {
+  const fs::path dir = a.out;
   if (a.emit_slurm) {
     emit_slurm(study, a);
     return;
@@ -94,7 +169,9 @@ Command add_sweep_command(CLI::App& app) {
   collect->excludes(slurm)->excludes(mpi);
   slurm->excludes(mpi);
   add_json_flag(sweep, &a->json);
-  return {sweep, [a] { return fs::path(a->out); }, [a] { run_sweep(*a); }};
+  add_dry_run_flag(sweep, &a->dry_run);
+  return {sweep, [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_sweep(*a); }};
 }
 
 }  // namespace rampart::cli

@@ -16,14 +16,20 @@ struct TradeoffArgs {
   std::string case_path, out;  // case empty: the built-in default
   std::vector<std::string> overrides;
   compare::TradeoffOptions options;
-  bool json = false;
+  bool json = false, dry_run = false;
 };
 
 void run_tradeoff(const TradeoffArgs& a) {
   const fs::path dir = a.out;
   const compare::Case c = load_case_or_default(a.case_path, a.overrides);
-  report(compare::run_tradeoff(c, dir, a.options), dir, a.json);
-  std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string() << "\n";
+  plan_or_run(
+      "bench tradeoff", dir, a.dry_run, a.json,
+      [&] { return compare::plan_tradeoff(c, a.options); },
+      [&] {
+        report(compare::run_tradeoff(c, dir, a.options), dir, a.json);
+        std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string()
+                  << "\n";
+      });
 }
 
 }  // namespace
@@ -49,7 +55,9 @@ Command add_tradeoff_command(CLI::App& bench) {
   add_set_option(cmd, &a->overrides);
   add_out_option(cmd, &a->out)->required();
   add_json_flag(cmd, &a->json);
-  return {cmd, [a] { return fs::path(a->out); }, [a] { run_tradeoff(*a); }};
+  add_dry_run_flag(cmd, &a->dry_run);
+  return {cmd, [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_tradeoff(*a); }};
 }
 
 }  // namespace rampart::cli

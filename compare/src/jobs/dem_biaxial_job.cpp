@@ -1,6 +1,8 @@
 #include "rampart/compare/jobs/dem_biaxial_job.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,8 +102,40 @@ dem::BiaxialSceneOptions dem_biaxial_options(const Case& c) {
   return o;
 }
 
+ScenePlan plan_dem_biaxial_job(const Case& c) {
+  const dem::BiaxialSceneOptions o = dem_biaxial_options(c);
+  ScenePlan plan;
+  plan.scene = "biaxial";
+  plan.check(
+      "biaxial scene options: every bound, the shearing within "
+      "limits.max_steps");
+  double particles = 0;
+  if (const std::optional<ScenePlan> v =
+          plan_voronoi_backfill(c, biaxial_voronoi_sizing(c, o))) {
+    plan.append(*v, "backfill.");
+    particles = v->cost_of("cells");
+  } else {
+    particles = dem::biaxial_generated_particles(o);
+    plan.add_cost("particles", particles, "particles",
+                  "deposited: the sample (2 Wc high, plus 1.5 d) at solid "
+                  "fraction 0.8, +5 %");
+  }
+  const double steps = std::ceil(dem::biaxial_shear_steps(o));
+  plan.add_cost("shear_steps", steps, "steps",
+                "the protocol's axial strain x the sample height / the "
+                "platen speed, in steps of dem.dt");
+  plan.add_cost("particle_steps", particles * steps, "particle steps",
+                "particles x shear_steps, what the shearing's time scales "
+                "with");
+  plan.add_cost("confinement_steps_max",
+                static_cast<double>(o.biaxial.confinement_max_steps), "steps",
+                "the cap on reaching the confining pressure");
+  return plan;
+}
+
 nlohmann::json run_dem_biaxial_job(const Case& c,
                                    const std::filesystem::path& dir) {
+  (void)plan_dem_biaxial_job(c);  // every check before the first step
   const dem::BiaxialSceneOptions o = dem_biaxial_options(c);
   nlohmann::json backfill_summary;
   dem::BiaxialScene scene(o,

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "jobs/case_keys.hpp"
@@ -117,8 +118,42 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   return o;
 }
 
+ScenePlan plan_dem_wall_job(const Case& c) {
+  const dem::WallSceneOptions o = dem_wall_options(c);
+  ScenePlan plan;
+  plan.scene = "wall";
+  plan.check(
+      "wall scene options: every bound, the motion within limits.max_steps");
+  double particles = 0;
+  if (const std::optional<ScenePlan> v =
+          plan_voronoi_backfill(c, wall_voronoi_sizing(c, o))) {
+    plan.append(*v, "backfill.");
+    particles = v->cost_of("cells");
+  } else {
+    particles = dem::wall_generated_particles(o);
+    plan.add_cost("particles", particles, "particles",
+                  "deposited before the trim: the fill (retained height, "
+                  "wall base in B, 1.5 d) over W at solid fraction 0.8, +5 %");
+  }
+  const double steps = std::ceil(dem::wall_travel_steps(o));
+  plan.add_cost("motion_steps", steps, "steps",
+                "wall.travel x W / (wall.velocity x dem.dt), W = "
+                "wall.width_ratio x wall.height_particles x particles.size; "
+                "fewer with wall.stop = \"settled\"");
+  plan.add_cost("particle_steps", particles * steps, "particle steps",
+                "particles x motion_steps, what the motion's time scales "
+                "with");
+  plan.add_cost("deposition_steps_max",
+                static_cast<double>(o.dem.deposition_max_steps), "steps",
+                "the settling cap, dem.deposition_max_steps (none in situ)");
+  plan.add_cost("snapshots", static_cast<double>(o.output.snapshots.size()),
+                "copies of the assembly", "output.snapshots");
+  return plan;
+}
+
 nlohmann::json run_dem_wall_job(const Case& c,
                                 const std::filesystem::path& dir) {
+  (void)plan_dem_wall_job(c);  // every check before the first step
   const dem::WallSceneOptions o = dem_wall_options(c);
   nlohmann::json backfill_summary;
   dem::WallScene scene(o, wall_backfill_from_case(c, o, &backfill_summary));

@@ -88,28 +88,79 @@ dlo::BlockWallOptions block_wall_options(const Case& c) {
   return o;
 }
 
-nlohmann::json run_dlo_blocks_job(const Case& c,
-                                  const std::filesystem::path& dir) {
-  const std::string path = c.get_string("blocks.packing");
-  nlohmann::json source;
+namespace {
+
+// The packing, the options and the problem of a run, every check made.
+struct BlocksInput {
+  std::string path;  // blocks.packing; empty: the case's own packing
   packing::Packing pk;
-  if (path.empty()) {
-    VoronoiBackfill b = wall_in_situ_packing_from_case(c);
-    pk = std::move(b.packing);
-    source = b.summary;
-    source["from"] = "case";
-  } else {
-    pk = read_packing(path);
-    source = {{"from", path}};
-  }
-  const dlo::BlockWallOptions o = block_wall_options(c);
+  nlohmann::json source;
+  dlo::BlockWallOptions o;
   dlo::BlockWallGeometry g;
   dlo::BlockProblem problem;
+};
+
+BlocksInput blocks_input(const Case& c) {
+  BlocksInput in;
+  in.path = c.get_string("blocks.packing");
+  if (in.path.empty()) {
+    VoronoiBackfill b = wall_in_situ_packing_from_case(c);
+    in.pk = std::move(b.packing);
+    in.source = b.summary;
+    in.source["from"] = "case";
+  } else {
+    in.pk = read_packing(in.path);
+    in.source = {{"from", in.path}};
+  }
+  in.o = block_wall_options(c);
   Invalid why;
-  if (!dlo::block_wall_problem(pk, o, &problem, &g, &why)) {
-    if (why.field == "packing") throw_packing_refused(why, path);
+  if (!dlo::block_wall_problem(in.pk, in.o, &in.problem, &in.g, &why)) {
+    if (why.field == "packing") throw_packing_refused(why, in.path);
     throw_refused(why, kBlockKeys, "block wall: ");
   }
+  return in;
+}
+
+}  // namespace
+
+ScenePlan plan_dlo_blocks_job(const Case& c) {
+  ScenePlan plan;
+  plan.scene = "dlo-blocks";
+  const std::string path = c.get_string("blocks.packing");
+  if (path.empty()) {
+    // The case's own packing is made by tessellating: its checks before.
+    plan.append(plan_wall_in_situ_packing(c), "packing.");
+    (void)block_wall_options(c);
+    plan.check("block wall options");
+    plan.add_cost("blocks", plan.cost_of("packing.cells"), "blocks",
+                  "one per cell of the in-situ packing");
+    return plan;
+  }
+  const BlocksInput in = blocks_input(c);
+  plan.inputs.push_back(path);
+  plan.check("blocks.packing: read and checked, every cell and contact");
+  plan.check("block wall options, the wall problem of the packing");
+  plan.add_cost("blocks", static_cast<double>(in.problem.blocks.size()),
+                "blocks", "the cells of blocks.packing");
+  plan.add_cost("interfaces", static_cast<double>(in.problem.interfaces.size()),
+                "interfaces",
+                "the contacts and the edges on the wall, the base and the "
+                "right wall, each an interface of the LP");
+  return plan;
+}
+
+nlohmann::json run_dlo_blocks_job(const Case& c,
+                                  const std::filesystem::path& dir) {
+  // Every check before anything is computed: the case's own packing's
+  // before it is tessellated, a packing file's as it is read.
+  if (c.get_string("blocks.packing").empty()) (void)plan_dlo_blocks_job(c);
+  BlocksInput in = blocks_input(c);
+  const std::string& path = in.path;
+  const packing::Packing& pk = in.pk;
+  const nlohmann::json& source = in.source;
+  const dlo::BlockWallOptions& o = in.o;
+  const dlo::BlockWallGeometry& g = in.g;
+  const dlo::BlockProblem& problem = in.problem;
   dlo::BlockSolveOptions so;
   so.solver = c.get_string("dlo.solver");
   const dlo::BlockResult r = dlo::solve_blocks(problem, so);

@@ -82,6 +82,30 @@ dlo::DloResult solve_or_throw(const dlo::Problem& p, const dlo::DloOptions& o,
   return r;
 }
 
+// What solve_dlo checks before it assembles anything, the options (given
+// checked) and the node lattice of the problem (its vertices must be
+// lattice points), and the size of what it then builds.
+void plan_solve(const dlo::Problem& p, const dlo::DloOptions& o,
+                std::span<const CaseKey> problem_keys, ScenePlan* plan) {
+  dlo::NodeLayout layout;
+  Invalid why;
+  if (!dlo::make_node_layout(p, o.nodes, &layout, &why, o.spacing, o.grading))
+    throw_refused(why, problem_keys, "DLO problem: ");
+  plan->check("DLO: solver options, the node lattice of the problem");
+  const double n = static_cast<double>(layout.position.size());
+  plan->add_cost("nodes", n, "nodes",
+                 "the lattice built for dlo.nodes (its vertices on lattice "
+                 "points)");
+  plan->add_cost("node_pairs", n * (n - 1) / 2, "pairs",
+                 "every pair is visited once per adaptive round; the "
+                 "potential discontinuities are those whose lattice offsets "
+                 "have gcd 1, about 6/pi^2 of them");
+  plan->add_cost("memory_min", n * n, "bytes",
+                 "the n x n table of which node pairs are in the LP, one "
+                 "byte each; the LP comes on top (the full LP, dlo.adaptive "
+                 "= false, holds every potential discontinuity)");
+}
+
 void write_outputs(const dlo::Problem& p, const dlo::DloResult& r,
                    const nlohmann::json& summary,
                    const std::filesystem::path& dir, const Case& resolved) {
@@ -160,8 +184,19 @@ double earth_pressure_coefficient(const dlo::WallOptions& w,
   return 2.0 * wall_force / (w.soil.unit_weight * w.height * w.height);
 }
 
+ScenePlan plan_dlo_wall_job(const Case& c) {
+  const dlo::WallOptions w = dlo_wall_options(c);
+  const dlo::DloOptions o = dlo_solver_options(c);
+  ScenePlan plan;
+  plan.scene = "dlo-wall";
+  plan.check("DLO wall: geometry, soil and wall options");
+  plan_solve(dlo::wall_problem(w), o, kWallKeys, &plan);
+  return plan;
+}
+
 nlohmann::json run_dlo_wall_job(const Case& c,
                                 const std::filesystem::path& dir) {
+  (void)plan_dlo_wall_job(c);  // every check before the LP is built
   const dlo::WallOptions w = dlo_wall_options(c);
   const dlo::DloOptions o = dlo_solver_options(c);
   const dlo::Problem p = dlo::wall_problem(w);
@@ -197,8 +232,21 @@ dlo::FootingOptions dlo_footing_options(const Case& c) {
   return f;
 }
 
+ScenePlan plan_dlo_footing_job(const Case& c) {
+  const dlo::FootingOptions f = dlo_footing_options(c);
+  const dlo::DloOptions o = dlo_solver_options(c);
+  Invalid why;
+  if (!f.validate(&why)) throw_refused(why, kFootingKeys);
+  ScenePlan plan;
+  plan.scene = "dlo-footing";
+  plan.check("DLO footing: size and soil options");
+  plan_solve(dlo::footing_problem(f), o, kFootingKeys, &plan);
+  return plan;
+}
+
 nlohmann::json run_dlo_footing_job(const Case& c,
                                    const std::filesystem::path& dir) {
+  (void)plan_dlo_footing_job(c);  // every check before the LP is built
   const dlo::FootingOptions f = dlo_footing_options(c);
   const dlo::DloOptions o = dlo_solver_options(c);
   Invalid why;

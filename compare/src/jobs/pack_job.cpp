@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "jobs/case_keys.hpp"
@@ -86,23 +87,62 @@ std::string imc_series(const pk::ImcResult& r) {
 
 }  // namespace
 
-PackResult make_pack(const Case& c) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const pk::Rect domain{0.0, 0.0, c.get_double("packing.width"),
-                        c.get_double("packing.height")};
-  const pk::SeedOptions so = pack_seed_options(c);
-  std::vector<pk::Vec2> seeds = pk::make_seeds(domain, so);
-  if (seeds.empty())
-    throw InputError("packing.count = " + std::to_string(so.count) +
+namespace {
+
+// The seeds of a case, once every check that needs no tessellation has
+// passed: the seed options, a seed inside the domain, the IMC options
+// against the seeds.
+struct CheckedSeeds {
+  pk::Rect domain;
+  pk::SeedOptions options;
+  std::vector<pk::Vec2> seeds;
+  std::optional<pk::ImcOptions> imc;
+};
+
+CheckedSeeds checked_seeds(const Case& c) {
+  CheckedSeeds s;
+  s.domain = {0.0, 0.0, c.get_double("packing.width"),
+              c.get_double("packing.height")};
+  s.options = pack_seed_options(c);
+  s.seeds = pk::make_seeds(s.domain, s.options);
+  if (s.seeds.empty())
+    throw InputError("packing.count = " + std::to_string(s.options.count) +
                          ": the rotated grid left no seed inside the domain",
                      "packing.count");
+  if (c.get_string("packing.imc.target") != "none") {
+    s.imc = pack_imc_options(c);
+    check_imc_options(*s.imc, s.domain, static_cast<int>(s.seeds.size()));
+  }
+  return s;
+}
+
+}  // namespace
+
+ScenePlan plan_pack_job(const Case& c) {
+  const CheckedSeeds s = checked_seeds(c);
+  ScenePlan plan;
+  plan.scene = "pack";
+  plan.check("packing: seed options, a seed inside the domain" +
+             std::string(s.imc ? ", IMC options" : ""));
+  plan.add_cost("cells", static_cast<double>(s.seeds.size()), "cells",
+                "one per seed of the rotated grid inside the domain");
+  if (s.imc)
+    plan.add_cost("imc.max_attempts", s.imc->max_attempts, "trial moves",
+                  "packing.imc.max_attempts, each a local re-tessellation");
+  return plan;
+}
+
+PackResult make_pack(const Case& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CheckedSeeds checked = checked_seeds(c);
+  const pk::Rect domain = checked.domain;
+  const pk::SeedOptions& so = checked.options;
+  std::vector<pk::Vec2> seeds = std::move(checked.seeds);
 
   PackResult out;
   nlohmann::json imc_summary;
-  if (c.get_string("packing.imc.target") != "none") {
-    const pk::ImcOptions io = pack_imc_options(c);
-    check_imc_options(io, domain, static_cast<int>(seeds.size()));
-    const pk::ImcResult r = pk::run_imc(domain, seeds, io);
+  if (checked.imc) {
+    const pk::ImcResult r = pk::run_imc(domain, seeds, *checked.imc);
     seeds = r.seeds;
     imc_summary = r;
     imc_summary["target"] = c.get_string("packing.imc.target");

@@ -24,9 +24,11 @@ bool in_situ(const Case& c) {
 
 }  // namespace
 
-std::optional<VoronoiBackfill> voronoi_backfill_from_case(
-    const Case& c, const VoronoiSizing& sizing) {
-  if (c.get_string("particles.shape") != "voronoi") return std::nullopt;
+namespace {
+
+// The `pack` case that makes the backfill: the scene's domain (in situ) or
+// a strip of its deposit count of cells.
+Case backfill_pack_case(const Case& c, const VoronoiSizing& sizing) {
   const double area = cell_area(c);
   packing::Rect domain;
   std::int64_t count = 0;
@@ -38,7 +40,6 @@ std::optional<VoronoiBackfill> voronoi_backfill_from_case(
     domain = {0.0, 0.0, sizing.strip_width,
               static_cast<double>(count) * area / sizing.strip_width};
   }
-
   Case pack = c;
   pack.set("packing.width", domain.width());
   pack.set("packing.height", domain.height());
@@ -46,6 +47,25 @@ std::optional<VoronoiBackfill> voronoi_backfill_from_case(
   pack.set("packing.min_edge",
            std::max(c.get_double("packing.min_edge"), kDemMinEdge));
   if (!in_situ(c)) pack.set("packing.skin", 0.0);
+  return pack;
+}
+
+}  // namespace
+
+std::optional<ScenePlan> plan_voronoi_backfill(const Case& c,
+                                               const VoronoiSizing& sizing) {
+  if (c.get_string("particles.shape") != "voronoi") return std::nullopt;
+  ScenePlan plan = plan_pack_job(backfill_pack_case(c, sizing));
+  plan.scene = in_situ(c) ? "voronoi in situ" : "voronoi deposited";
+  return plan;
+}
+
+std::optional<VoronoiBackfill> voronoi_backfill_from_case(
+    const Case& c, const VoronoiSizing& sizing) {
+  if (c.get_string("particles.shape") != "voronoi") return std::nullopt;
+  const Case pack = backfill_pack_case(c, sizing);
+  const packing::Rect domain{0.0, 0.0, pack.get_double("packing.width"),
+                             pack.get_double("packing.height")};
   PackResult made = make_pack(pack);
 
   VoronoiBackfill out;
@@ -62,9 +82,8 @@ std::optional<VoronoiBackfill> voronoi_backfill_from_case(
   return out;
 }
 
-namespace {
-
-VoronoiSizing wall_sizing(const Case& c, const dem::WallSceneOptions& o) {
+VoronoiSizing wall_voronoi_sizing(const Case& c,
+                                  const dem::WallSceneOptions& o) {
   const double d = c.get_double("particles.size");
   VoronoiSizing sizing;
   sizing.in_situ_domain = dem::wall_in_situ_domain(o, d);
@@ -73,9 +92,19 @@ VoronoiSizing wall_sizing(const Case& c, const dem::WallSceneOptions& o) {
   return sizing;
 }
 
-}  // namespace
+VoronoiSizing biaxial_voronoi_sizing(const Case& c,
+                                     const dem::BiaxialSceneOptions& o) {
+  const double d = c.get_double("particles.size");
+  VoronoiSizing sizing;
+  sizing.in_situ_domain = dem::biaxial_in_situ_domain(o, d);
+  sizing.deposit_count = dem::biaxial_deposit_count(o, d, cell_area(c));
+  sizing.strip_width = o.biaxial.width_particles * d;
+  return sizing;
+}
 
-VoronoiBackfill wall_in_situ_packing_from_case(const Case& c) {
+namespace {
+
+void require_in_situ_voronoi(const Case& c) {
   if (c.get_string("particles.shape") != "voronoi")
     throw InputError("particles.shape = \"" + c.get_string("particles.shape") +
                          "\": a block analysis needs \"voronoi\" cells "
@@ -86,13 +115,25 @@ VoronoiBackfill wall_in_situ_packing_from_case(const Case& c) {
                          "\": a block analysis needs \"in_situ\" (deposited "
                          "particles have no shared edges)",
                      "packing.method");
-  return *voronoi_backfill_from_case(c, wall_sizing(c, dem_wall_options(c)));
+}
+
+}  // namespace
+
+ScenePlan plan_wall_in_situ_packing(const Case& c) {
+  require_in_situ_voronoi(c);
+  return *plan_voronoi_backfill(c, wall_voronoi_sizing(c, dem_wall_options(c)));
+}
+
+VoronoiBackfill wall_in_situ_packing_from_case(const Case& c) {
+  require_in_situ_voronoi(c);
+  return *voronoi_backfill_from_case(
+      c, wall_voronoi_sizing(c, dem_wall_options(c)));
 }
 
 std::optional<dem::WallBackfill> wall_backfill_from_case(
     const Case& c, const dem::WallSceneOptions& o, nlohmann::json* summary) {
   std::optional<VoronoiBackfill> v =
-      voronoi_backfill_from_case(c, wall_sizing(c, o));
+      voronoi_backfill_from_case(c, wall_voronoi_sizing(c, o));
   if (!v) return std::nullopt;
   if (summary) *summary = v->summary;
   if (!v->in_situ) return dem::WallBackfill::deposited(std::move(v->particles));
@@ -105,12 +146,8 @@ std::optional<dem::WallBackfill> wall_backfill_from_case(
 
 std::optional<dem::BiaxialBackfill> biaxial_backfill_from_case(
     const Case& c, const dem::BiaxialSceneOptions& o, nlohmann::json* summary) {
-  const double d = c.get_double("particles.size");
-  VoronoiSizing sizing;
-  sizing.in_situ_domain = dem::biaxial_in_situ_domain(o, d);
-  sizing.deposit_count = dem::biaxial_deposit_count(o, d, cell_area(c));
-  sizing.strip_width = o.biaxial.width_particles * d;
-  std::optional<VoronoiBackfill> v = voronoi_backfill_from_case(c, sizing);
+  std::optional<VoronoiBackfill> v =
+      voronoi_backfill_from_case(c, biaxial_voronoi_sizing(c, o));
   if (!v) return std::nullopt;
   if (summary) *summary = v->summary;
   dem::BiaxialBackfill b;

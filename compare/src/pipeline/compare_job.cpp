@@ -58,6 +58,7 @@
 #include "rampart/compare/jobs/dlo_blocks_job.hpp"
 #include "rampart/compare/jobs/dlo_job.hpp"
 #include "rampart/compare/jobs/strength_source.hpp"
+#include "rampart/compare/pipeline/scene_plan.hpp"
 #include "rampart/dlo/dlo.hpp"
 #include "rampart/theory/characteristics.hpp"
 #include "rampart/theory/design_check.hpp"
@@ -132,7 +133,9 @@ CompareState start(const Case& input, const fs::path& dir,
   CompareState s;
   s.c = input;
   s.c.set("scene.kind", std::string("compare"));
-  // Invalid input stops here, before any output exists.
+  // Invalid input stops here, before any output exists: every check the
+  // comparison can make before its first run (scene_plan.hpp).
+  (void)plan_compare_job(s.c, dir, options);
   s.wall = dem_wall_options(s.c);
   s.from_biaxial = s.c.get_string("compare.phi_source") == "biaxial";
   if (s.from_biaxial) (void)dem_biaxial_options(biaxial_case_for(s.c));

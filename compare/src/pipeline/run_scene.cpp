@@ -9,6 +9,14 @@
 
 namespace rampart::compare {
 
+void throw_unknown_scene(const std::string& kind) {
+  throw InputError(
+      "scene.kind = \"" + kind +
+          "\": this scene is not available (available: pack, dlo-wall, "
+          "dlo-blocks, dlo-footing, wall, biaxial, compare)",
+      "scene.kind");
+}
+
 nlohmann::json run_scene(const Case& c, const std::filesystem::path& dir) {
   const std::string& kind = c.get_string("scene.kind");
   if (kind == "pack") return run_pack_job(c, dir);
@@ -18,11 +26,7 @@ nlohmann::json run_scene(const Case& c, const std::filesystem::path& dir) {
   if (kind == "dlo-blocks") return run_dlo_blocks_job(c, dir);
   if (kind == "dlo-footing") return run_dlo_footing_job(c, dir);
   if (kind == "compare") return run_compare_job(c, dir);
-  throw InputError(
-      "scene.kind = \"" + kind +
-          "\": this scene is not available (available: pack, dlo-wall, "
-          "dlo-blocks, dlo-footing, wall, biaxial, compare)",
-      "scene.kind");
+  throw_unknown_scene(kind);
 }
 
 void run_study_scene(const Case& c, const std::filesystem::path& dir,

@@ -439,20 +439,7 @@ class Tradeoff {
 
 json run_tradeoff(const Case& c, const fs::path& out,
                   const TradeoffOptions& options) {
-  const std::string& kind = c.get_string("scene.kind");
-  if (kind != "compare" && kind != "wall")
-    throw InputError("scene.kind = \"" + kind +
-                         "\": the tradeoff measures a wall case (scene.kind "
-                         "= \"compare\" or \"wall\")",
-                     "scene.kind");
-  if (!(options.budget_minutes > 0) || !std::isfinite(options.budget_minutes))
-    throw InputError("--budget = " + format_number(options.budget_minutes) +
-                         ": must be a positive number of minutes",
-                     "budget");
-  if (options.seeds < 0 || options.seeds > 100)
-    throw InputError("--seeds = " + std::to_string(options.seeds) +
-                         ": must be in [1, 100] (0: compare.seeds, at least 2)",
-                     "seeds");
+  (void)plan_tradeoff(c, options);  // every check before the first run
   Tradeoff t(c, out, options);
   return t.run();
 }

@@ -113,6 +113,8 @@ double biaxial_shear_steps(const BiaxialSceneOptions& options);
 
 int biaxial_deposit_count(const BiaxialSceneOptions& o, double d,
                           double mean_area);
+// The generated shapes the scene deposits when no backfill is given.
+int biaxial_generated_particles(const BiaxialSceneOptions& o);
 packing::Rect biaxial_in_situ_domain(const BiaxialSceneOptions& o, double d);
 
 struct BiaxialResult {

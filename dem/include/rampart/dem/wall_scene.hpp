@@ -120,6 +120,9 @@ bool wall_travel_fits(const WallSceneOptions& options);
 
 int wall_deposit_count(const WallSceneOptions& options, double d,
                        double mean_area);
+// The generated shapes the scene deposits when no backfill is given
+// (wall_deposit_count of its own shape sample; cheap: no World is built).
+int wall_generated_particles(const WallSceneOptions& options);
 // The domain an in-situ packing of cells of size d fills: W wide and
 // (retained height + wall base in B) high, lower-left corner at (0, 0).
 packing::Rect wall_in_situ_domain(const WallSceneOptions& options, double d);

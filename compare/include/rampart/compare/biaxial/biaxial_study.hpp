@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "rampart/compare/core/scene_plan.hpp"
+
 namespace rampart::compare {
 
 // What one run folder contributes, read from its summary.json (the case
@@ -42,6 +44,10 @@ std::string particle_kind_label(const nlohmann::json& resolved_case);
 // Reads DIR/summary.json; throws InputError naming the folder when it is
 // missing, unreadable or not a finished biaxial run.
 BiaxialStudyRun read_biaxial_run(const std::filesystem::path& dir);
+
+// Its checks before it computes (every folder read as a finished biaxial
+// run) and its size; throws the InputError run_biaxial_study would.
+ScenePlan plan_biaxial_study(const std::vector<std::filesystem::path>& runs);
 
 // Writes into `out`: study.csv (one row per run, in the order given),
 // shapes.csv and shapes.md (per particle kind and protocol: runs, mean and

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/scene_plan.hpp"
 #include "rampart/dem/wall_scene.hpp"
 
 namespace rampart::compare {
@@ -20,6 +21,11 @@ dem::WallSceneOptions dem_wall_options(const Case& c);
 // atan(sqrt(wall.friction x particles.friction)) capped at phi, plus
 // wall.width_margin particle sizes.
 double wall_width_ratio(const Case& c);
+
+// Every check the run makes before its first step (the options, the
+// step cap, the Voronoi backfill's seed and IMC options) and its cost:
+// particles, motion steps. Throws the run's InputError.
+ScenePlan plan_dem_wall_job(const Case& c);
 
 // Runs the scene and writes its outputs; throws InputError for options the
 // scene rejects and SolveError (exit 3) for a blow-up or a step limit.

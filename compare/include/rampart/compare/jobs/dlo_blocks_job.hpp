@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/scene_plan.hpp"
 #include "rampart/dlo/block_wall.hpp"
 
 namespace rampart::compare {
@@ -17,6 +18,12 @@ namespace rampart::compare {
 // wall.mode, wall.friction, blocks.cohesion, blocks.base_friction,
 // blocks.surcharge, dlo.raise (0: 5 mean cell sizes).
 dlo::BlockWallOptions block_wall_options(const Case& c);
+
+// Every check the run makes before it solves: a blocks.packing file read
+// and checked and the wall problem built from it, or, for the case's own
+// packing, the checks before it is tessellated. Its size: blocks,
+// interfaces. Throws the run's InputError.
+ScenePlan plan_dlo_blocks_job(const Case& c);
 
 // Solves and writes every output; throws InputError for an unreadable or
 // unusable packing and SolveError (exit 3) when the LP has no optimum

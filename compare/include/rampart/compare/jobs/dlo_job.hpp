@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/scene_plan.hpp"
 #include "rampart/dlo/dlo.hpp"
 #include "rampart/dlo/scenes.hpp"
 
@@ -28,6 +29,11 @@ Case dlo_wall_case_for(const Case& c, double phi_deg, double delta_deg);
 double earth_pressure_coefficient(const dlo::WallOptions& wall,
                                   double wall_force);
 
+// Every check the run makes before it builds the LP (the options, the
+// node lattice) and its size: nodes, node pairs, the least memory.
+// Throws the run's InputError.
+ScenePlan plan_dlo_wall_job(const Case& c);
+
 // Solves and writes every output; throws SolveError (exit 3) when the LP
 // has no optimum (infeasible, unbounded, numerical failure).
 nlohmann::json run_dlo_wall_job(const Case& c,
@@ -35,6 +41,9 @@ nlohmann::json run_dlo_wall_job(const Case& c,
 
 // The strip footing of a case (footing.*; scene.kind "dlo-footing").
 dlo::FootingOptions dlo_footing_options(const Case& c);
+
+// As plan_dlo_wall_job, for the footing.
+ScenePlan plan_dlo_footing_job(const Case& c);
 
 // Strip footing on the surface, solved with the case's dlo.* settings:
 // N_c = q_f / c from the collapse load. Writes the outputs of

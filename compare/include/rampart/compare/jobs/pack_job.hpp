@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/scene_plan.hpp"
 #include "rampart/packing/geometry.hpp"
 #include "rampart/packing/imc.hpp"
 #include "rampart/packing/packing.hpp"
@@ -33,6 +34,12 @@ packing::ImcOptions pack_imc_options(const Case& c);
 // cells in `domain`.
 void check_imc_options(const packing::ImcOptions& options,
                        const packing::Rect& domain, int seeds);
+
+// Every check make_pack makes before it tessellates (seed options, a seed
+// in the domain, the IMC options), and the cells it will make. Settings
+// only a tessellation can refuse (a skin that collapses a cell, a chamfer
+// or min_edge no cell survives) are found by the run.
+ScenePlan plan_pack_job(const Case& c);
 
 // Builds the packing a case describes. Throws InputError (naming the case
 // key) for settings that no packing can satisfy, e.g. a skin that would

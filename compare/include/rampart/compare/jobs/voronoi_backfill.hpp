@@ -21,6 +21,7 @@
 #include <optional>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/scene_plan.hpp"
 #include "rampart/dem/biaxial_scene.hpp"
 #include "rampart/dem/wall_scene.hpp"
 
@@ -44,6 +45,18 @@ struct VoronoiSizing {
   double strip_width = 0.0;  // m
 };
 
+// The sizing of the wall's and of the biaxial scene's backfill.
+VoronoiSizing wall_voronoi_sizing(const Case& c,
+                                  const dem::WallSceneOptions& o);
+VoronoiSizing biaxial_voronoi_sizing(const Case& c,
+                                     const dem::BiaxialSceneOptions& o);
+
+// The checks voronoi_backfill_from_case makes before it tessellates
+// (plan_pack_job of the pack case it builds) and the cells it will make;
+// nullopt when particles.shape is not "voronoi".
+std::optional<ScenePlan> plan_voronoi_backfill(const Case& c,
+                                               const VoronoiSizing& sizing);
+
 // The Voronoi backfill of a case, or nullopt when particles.shape is not
 // "voronoi"; throws InputError naming the key.
 std::optional<VoronoiBackfill> voronoi_backfill_from_case(
@@ -53,6 +66,8 @@ std::optional<VoronoiBackfill> voronoi_backfill_from_case(
 // the DEM wall starts from); throws InputError unless particles.shape =
 // "voronoi" and packing.method = "in_situ".
 VoronoiBackfill wall_in_situ_packing_from_case(const Case& c);
+// Its checks before it tessellates (plan_voronoi_backfill).
+ScenePlan plan_wall_in_situ_packing(const Case& c);
 
 // The same sized for the wall and for the biaxial scene.
 std::optional<dem::WallBackfill> wall_backfill_from_case(

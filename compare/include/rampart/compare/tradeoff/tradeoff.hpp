@@ -47,6 +47,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rampart/compare/case/case_file.hpp"
+#include "rampart/compare/core/scene_plan.hpp"
 
 namespace rampart::compare {
 
@@ -56,6 +57,11 @@ struct TradeoffOptions {
   int jobs = 0;   // worker processes; 0: the number of cores
   bool quiet = false;
 };
+
+// The measurement's checks before its first run (a wall case, the budget,
+// the seeds, the DEM wall's and the DLO's options) and its size: the
+// budget is its cost. Throws the InputError run_tradeoff would.
+ScenePlan plan_tradeoff(const Case& c, const TradeoffOptions& options);
 
 // Runs the measurement for a case of scene.kind "compare" or "wall" (the
 // DEM wall, its DLO and characteristics) into `out`; returns summary.json.
