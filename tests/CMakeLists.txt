@@ -93,7 +93,7 @@ target_include_directories(test_dem PRIVATE ${CMAKE_SOURCE_DIR}/dem/src)
 # are bench/extremes_long.sh).
 set(RAMPART_TEST_LIBS "")
 rampart_test(test_extremes extremes extremes/test_extremes.cpp
-  extremes/test_hostile_files.cpp)
+  extremes/test_hostile_files.cpp extremes/test_dry_run.cpp)
 target_compile_definitions(test_extremes PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
