@@ -97,7 +97,7 @@ target_include_directories(test_dem PRIVATE ${CMAKE_SOURCE_DIR}/dem/src)
 set(RAMPART_TEST_LIBS "")
 rampart_test(test_extremes extremes extremes/test_extremes.cpp
   extremes/test_hostile_files.cpp extremes/test_reproducers.cpp
-  extremes/test_output_contract.cpp)
+  extremes/test_output_contract.cpp extremes/test_dry_run.cpp)
 target_compile_definitions(test_extremes PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
