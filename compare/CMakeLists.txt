@@ -62,8 +62,10 @@ target_link_libraries(rampart_compare
          nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO MPI::MPI_CXX)
 
-add_executable(rampart
-  src/cli/main.cpp
+# The command line as a library, so the CLI fuzz target (fuzz/) builds the
+# very parser `rampart` runs; the executable is main.cpp over it.
+add_library(rampart_cli STATIC
+  src/cli/app.cpp
   src/cli/command.cpp
   src/cli/case_options.cpp
   src/cli/run_command.cpp
@@ -79,6 +81,9 @@ add_executable(rampart
   src/cli/dlo_blocks_command.cpp
   src/cli/dlo_footing_command.cpp
 )
-target_link_libraries(rampart PRIVATE rampart_compare CLI11::CLI11)
-target_include_directories(rampart PRIVATE src)
+target_link_libraries(rampart_cli PUBLIC rampart_compare CLI11::CLI11)
+target_include_directories(rampart_cli PUBLIC src)
+
+add_executable(rampart src/cli/main.cpp)
+target_link_libraries(rampart PRIVATE rampart_cli)
 set_target_properties(rampart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

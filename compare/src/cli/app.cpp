@@ -1,0 +1,89 @@
+#include "cli/app.hpp"
+
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "rampart/base/version.hpp"
+#include "rampart/compare/core/output.hpp"
+
+namespace rampart::cli {
+namespace {
+
+// In the order `rampart --help` lists them.
+std::vector<Command> add_commands(CLI::App& app) {
+  std::vector<Command> commands;
+  commands.push_back(add_run_command(app));
+  commands.push_back(add_pack_command(app));
+  commands.push_back(add_compare_command(app));
+  commands.push_back(add_sweep_command(app));
+  CLI::App* bench = add_group(app, "bench", "measurements of rampart itself");
+  commands.push_back(add_tradeoff_command(*bench));
+  CLI::App* dem = add_group(app, "dem", "discrete element scenes (Box2D)");
+  commands.push_back(add_dem_wall_command(*dem));
+  commands.push_back(add_dem_biaxial_command(*dem));
+  commands.push_back(add_biaxial_study_command(*dem));
+  commands.push_back(add_theory_command(app));
+  CLI::App* dlo = add_group(
+      app, "dlo", "limit analysis by discontinuity layout optimisation");
+  commands.push_back(add_dlo_wall_command(*dlo));
+  commands.push_back(add_dlo_blocks_command(*dlo));
+  commands.push_back(add_dlo_footing_command(*dlo));
+  return commands;
+}
+
+}  // namespace
+
+Cli::Cli()
+    : app_{
+          "rampart: granular backfill behind retaining walls, by DEM, limit "
+          "analysis and theory"} {
+  app_.set_version_flag("--version",
+                        std::string("rampart ") + rampart::kVersion);
+  app_.require_subcommand(1);
+  commands_ = add_commands(app_);
+}
+
+std::optional<int> Cli::parse(int argc, const char* const* argv,
+                              std::ostream& out, std::ostream& err) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Usage errors are invalid input too (exit 2); --help and --version
+    // exit 0.
+    const int code = app_.exit(e, out, err);
+    return code == 0
+               ? 0
+               : static_cast<int>(rampart::compare::ExitCode::kInvalidInput);
+  }
+  return std::nullopt;
+}
+
+const Command* Cli::chosen() const {
+  for (const Command& c : commands_)
+    if (*c.app) return &c;
+  return nullptr;
+}
+
+int Cli::run() const {
+  const Command* c = chosen();
+  if (c == nullptr)
+    return static_cast<int>(rampart::compare::ExitCode::kFailure);
+  try {
+    c->run();
+    return 0;
+  } catch (const std::exception& e) {
+    return report_failure(e, c->out_dir());
+  }
+}
+
+int run_cli(int argc, char** argv) {
+  Cli cli;
+  if (const std::optional<int> code =
+          cli.parse(argc, argv, std::cout, std::cerr))
+    return *code;
+  return cli.run();
+}
+
+}  // namespace rampart::cli
