@@ -17,6 +17,28 @@ if(RAMPART_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Sanitizers over everything the project compiles (libraries, tests, the
+# command line): -DRAMPART_SANITIZE=address,undefined (`make test-sanitize`,
+# build-asan/). The Debian libraries (Box2D, CGAL, GLPK, ...) are not
+# instrumented; ASan still checks every access our code makes.
+set(RAMPART_SANITIZE "" CACHE STRING
+    "sanitizers to build with, e.g. address,undefined (empty: none)")
+if(RAMPART_SANITIZE)
+  add_compile_options(-fsanitize=${RAMPART_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${RAMPART_SANITIZE})
+endif()
+
+# The fuzz targets (fuzz/) as libFuzzer binaries: clang only, every project
+# source instrumented for coverage. Off: each target is a corpus replay.
+option(RAMPART_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
+if(RAMPART_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAMPART_FUZZ needs clang (libFuzzer)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(CGAL 5.5 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -35,3 +57,4 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)

@@ -1,0 +1,80 @@
+#include "fuzz_support.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <system_error>
+
+#include "rampart/compare/core/output.hpp"
+#include "rampart/packing/packing_io.hpp"
+
+namespace rampart::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The scratch folder, removed when the process exits normally (a crash
+// leaves it in the temporary folder, with the input that caused it).
+struct Scratch {
+  fs::path dir;
+  Scratch() {
+    dir = fs::temp_directory_path() /
+          ("rampart-fuzz-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "cases");
+    const fs::path cases = fs::path(RAMPART_SOURCE_DIR) / "cases";
+    for (const fs::directory_entry& e : fs::directory_iterator(cases)) {
+      const fs::path name = e.path().filename();
+      if (name == "studies") continue;
+      fs::create_symlink(e.path(), dir / name);
+      fs::create_symlink(e.path(), dir / "cases" / name);
+    }
+    fs::create_directories(dir / "studies");
+    fs::create_directories(dir / "cases" / "studies");
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+}  // namespace
+
+void finding(std::string_view target, std::string_view what) {
+  std::cerr << "rampart fuzz finding (" << target << "): " << what << std::endl;
+  std::abort();
+}
+
+void expect_refusal_or_success(std::string_view target,
+                               std::string_view document,
+                               const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const compare::InputError& e) {
+    const std::string_view message = e.what();
+    const bool names_document =
+        !document.empty() && message.find(document) != std::string_view::npos;
+    if (e.key().empty() && !names_document)
+      finding(target, std::string("exit-2 error naming no field: ") + e.what());
+  } catch (const packing::PackingFormatError& e) {
+    if (e.why().field.empty())
+      finding(target,
+              std::string("packing refused naming no field: ") + e.what());
+  } catch (const compare::Error& e) {
+    finding(target, "exit " + std::to_string(static_cast<int>(e.exit_code())) +
+                        " error on validation: " + e.what());
+  } catch (const std::exception& e) {
+    finding(target, std::string("uncaught exception: ") + e.what());
+  } catch (...) {
+    finding(target, "uncaught exception of no std::exception type");
+  }
+}
+
+const fs::path& scratch_dir() {
+  static const Scratch scratch;
+  return scratch.dir;
+}
+
+}  // namespace rampart::fuzz
