@@ -12,11 +12,12 @@ APT_PACKAGES := g++ cmake make pkg-config clang-format universal-ctags \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
   libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev \
   libcairo2-dev chromium libopenmpi-dev openmpi-bin \
-  slurmctld slurmd slurm-client munge
+  slurmctld slurmd slurm-client munge \
+  clang-14 libclang-rt-14-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps build test demo bench format format-check clean
+.PHONY: deps build test test-sanitize fuzz demo bench format format-check clean
 
 # Installs only what is missing, so a second run does no reinstall.
 deps:
@@ -41,6 +42,30 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The sanitizer suite: libraries, tests and the rampart binary built with
+# ASan + UBSan by gcc in their own folder, then every test but the labels
+# in SANITIZE_SKIP_LABELS (see docs/benchmarks.md for why and how long).
+SANITIZE_DIR ?= build-asan
+SANITIZE_SKIP_LABELS ?= tradeoff
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+$(SANITIZE_DIR)/CMakeCache.txt:
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release \
+	  -DRAMPART_SANITIZE=address,undefined
+
+test-sanitize: deps $(SANITIZE_DIR)/CMakeCache.txt
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) \
+	  $(if $(SANITIZE_SKIP_LABELS),-LE '$(subst $(eval) ,|,$(SANITIZE_SKIP_LABELS))')
+
+# The fuzz campaign (clang, libFuzzer, ASan + UBSan): FUZZ_RUNS executions
+# of each target; see fuzz/run_campaign.sh.
+FUZZ_RUNS ?= 1000000
+fuzz: deps
+	fuzz/run_campaign.sh $(FUZZ_RUNS)
+
 demo: build
 	$(BUILD_DIR)/rampart run $(DEMO_CASE) --out $(DEMO_OUT)
 	@echo "demo report: $(DEMO_OUT)/report.html (and summary.json, comparison.csv, K_vs_dH.png/pdf/svg)"
@@ -61,4 +86,4 @@ format-check:
 	@clang-format --dry-run --Werror $(FORMAT_FILES)
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) build-fuzz

@@ -74,9 +74,13 @@ trap 'rm -rf "$tmp"' EXIT
 "$rampart" pack --domain 3 2 --count 20 --chamfer 0.1 --out "$tmp/p60" >/dev/null 2>&1
 "$rampart" pack --domain 2 1 --count 12 --out "$tmp/p12" >/dev/null 2>&1
 "$rampart" pack --domain 3 2 --count 30 --skin 0.002 --out "$tmp/p30" >/dev/null 2>&1
+"$rampart" pack --domain 1 1 --count 4 --out "$tmp/p4" >/dev/null 2>&1
+"$rampart" pack --domain 2 1 --count 6 --chamfer 0.1 --skin 0.001 --out "$tmp/p6" >/dev/null 2>&1
 cp "$tmp/p60/packing.json" "$corpus/packing_reader/pack_20_chamfered.json"
 cp "$tmp/p12/packing.json" "$corpus/packing_reader/pack_12.json"
 cp "$tmp/p30/packing.json" "$corpus/packing_reader/pack_30_skin.json"
+cp "$tmp/p4/packing.json" "$corpus/packing_reader/pack_4.json"
+cp "$tmp/p6/packing.json" "$corpus/packing_reader/pack_6_chamfered_skin.json"
 python3 - "$corpus/packing_reader" <<'PY'
 import json, sys, copy
 out = sys.argv[1]
