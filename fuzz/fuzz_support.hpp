@@ -5,7 +5,7 @@
 //     whose key() is non-empty, or, for a fault of the document as a whole
 //     (TOML syntax, nesting depth, an unreadable file), whose message
 //     names the document; a PackingFormatError or an Invalid whose field
-//     is non-empty; a JSON syntax error of a packing document;
+//     is non-empty; a JSON exception parsing a packing document;
 //   - reports everything else as a finding and aborts, so libFuzzer keeps
 //     the input: an exception of any other type, an exit-2 error that
 //     names nothing, an options struct the adapters passed that its own

@@ -1,7 +1,8 @@
 // Fuzz target: a packing.json. The bytes are parsed as JSON (a syntax
-// error is the document's, and the blocks scene refuses it under
-// blocks.packing), then read as a tessellation (packing_from_json, which
-// runs check_packing) and, when it holds a particle list, as particles.
+// error or a number past a double is the document's: the blocks scene
+// refuses every JSON exception under blocks.packing), then read as a
+// tessellation (packing_from_json, which runs check_packing) and, when it holds
+// a particle list, as particles.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
@@ -13,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(data, data + size);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {
     return 0;
   }
   rampart::fuzz::expect_refusal_or_success("packing_reader", {}, [&] {
