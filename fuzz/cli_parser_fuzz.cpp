@@ -1,23 +1,25 @@
 // Fuzz target: a command line. The bytes are the arguments after
-// `rampart`, split at each NUL or newline; they go to the very parser the
-// executable builds (cli/app.hpp), in the scratch folder (so
-// `cases/wall.toml` is a shipped case), and a chosen command's case file
-// or study file is loaded with its --set overrides as the command would.
-// No command's body runs: nothing is computed or written.
+// `rampart`, split at each NUL or newline; `--dry-run` is appended (the
+// dry run makes every check a run makes, computing nothing), and they go
+// to the very parser the executable builds (cli/app.hpp), in the scratch
+// folder (so `cases/wall.toml` is a shipped case). The chosen command's
+// body then runs as a dry run: case or study loaded with its --set
+// overrides, the scene's checks, the output folder's usability, the plan.
+// `theory`, which has no dry run (it computes closed forms only), is run
+// as it is: it prints and writes nothing but its table.
 #include <unistd.h>
 
 #include <cstdint>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/app.hpp"
 #include "fuzz_support.hpp"
-#include "rampart/compare/study/study.hpp"
 
 namespace {
 
-namespace rc = rampart::compare;
 using rampart::cli::Cli;
 using rampart::cli::Command;
 
@@ -38,34 +40,6 @@ std::vector<std::string> split_arguments(std::string_view text) {
   return args;
 }
 
-// The values given to the option `name` of `app` (none when it has no
-// such option).
-std::vector<std::string> given(const CLI::App* app, const std::string& name) {
-  const CLI::Option* o = app->get_option_no_throw(name);
-  if (o == nullptr) return {};
-  return o->results();
-}
-
-// What the command reads before it computes: its case file (or the
-// built-in default) with its --set overrides, or its study file.
-void load_inputs(const Command& c) {
-  const CLI::App* app = c.app;
-  std::vector<std::string> path = given(app, "--case");
-  if (path.empty()) path = given(app, "case");
-  const bool takes_case = app->get_option_no_throw("--case") != nullptr ||
-                          app->get_option_no_throw("case") != nullptr;
-  if (takes_case) {
-    const std::string file = path.empty() ? std::string() : path.front();
-    rampart::fuzz::expect_refusal_or_success(kTarget, file, [&] {
-      (void)rampart::cli::load_case_or_default(file, given(app, "--set"));
-    });
-  }
-  const std::vector<std::string> study = given(app, "study");
-  if (!study.empty())
-    rampart::fuzz::expect_refusal_or_success(
-        kTarget, study.front(), [&] { (void)rc::load_study(study.front()); });
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
@@ -75,17 +49,33 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
   if (!in_scratch) rampart::fuzz::finding(kTarget, "no scratch folder");
   std::vector<std::string> args =
       split_arguments(rampart::fuzz::as_text(data, size));
-  // Once every command that computes has --dry-run, the target appends it
-  // here and runs the command (cli.run()) instead of load_inputs: the
-  // dry run makes every check a run makes.
+  if (args.size() < 2 || args[1] != "theory") args.emplace_back("--dry-run");
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   Cli cli;
   std::ostringstream out, err;
-  rampart::fuzz::expect_refusal_or_success(kTarget, {}, [&] {
+  rampart::fuzz::expect_refusal_or_success(kTarget, args, [&] {
     if (cli.parse(static_cast<int>(argv.size()), argv.data(), out, err))
       return;  // --help, --version or a usage error (exit 2)
-    if (const Command* c = cli.chosen()) load_inputs(*c);
+    const Command* c = cli.chosen();
+    if (c == nullptr) rampart::fuzz::finding(kTarget, "no command chosen");
+    // After a `--` the appended flag is a positional argument: a command
+    // whose dry run is not on never runs here (it would compute).
+    const CLI::Option* dry = c->app->get_option_no_throw("--dry-run");
+    if (dry != nullptr ? dry->count() == 0 : c->app->get_name() != "theory")
+      return;
+    // The body itself, so that its exception reaches the finding rule
+    // (Cli::run would map it to an exit code first).
+    std::streambuf* saved_out = std::cout.rdbuf(out.rdbuf());
+    std::streambuf* saved_err = std::cerr.rdbuf(err.rdbuf());
+    struct Restore {
+      std::streambuf *o, *e;
+      ~Restore() {
+        std::cout.rdbuf(o);
+        std::cerr.rdbuf(e);
+      }
+    } restore{saved_out, saved_err};
+    c->run();
   });
   return 0;
 }

@@ -47,16 +47,17 @@ void finding(std::string_view target, std::string_view what) {
   std::abort();
 }
 
-void expect_refusal_or_success(std::string_view target,
-                               std::string_view document,
-                               const std::function<void()>& body) {
+namespace {
+
+// The finding rule; `names_input(message)`: the refusal's message names
+// the input it refuses as a whole.
+void check_refusal(std::string_view target,
+                   const std::function<bool(std::string_view)>& names_input,
+                   const std::function<void()>& body) {
   try {
     body();
   } catch (const compare::InputError& e) {
-    const std::string_view message = e.what();
-    const bool names_document =
-        !document.empty() && message.find(document) != std::string_view::npos;
-    if (e.key().empty() && !names_document)
+    if (e.key().empty() && !names_input(e.what()))
       finding(target, std::string("exit-2 error naming no field: ") + e.what());
   } catch (const packing::PackingFormatError& e) {
     if (e.why().field.empty())
@@ -70,6 +71,34 @@ void expect_refusal_or_success(std::string_view target,
   } catch (...) {
     finding(target, "uncaught exception of no std::exception type");
   }
+}
+
+}  // namespace
+
+void expect_refusal_or_success(std::string_view target,
+                               std::string_view document,
+                               const std::function<void()>& body) {
+  check_refusal(
+      target,
+      [&](std::string_view message) {
+        return !document.empty() &&
+               message.find(document) != std::string_view::npos;
+      },
+      body);
+}
+
+void expect_refusal_or_success(std::string_view target,
+                               const std::vector<std::string>& arguments,
+                               const std::function<void()>& body) {
+  check_refusal(
+      target,
+      [&](std::string_view message) {
+        for (const std::string& a : arguments)
+          if (!a.empty() && message.find("'" + a + "'") != std::string::npos)
+            return true;
+        return false;
+      },
+      body);
 }
 
 const fs::path& scratch_dir() {

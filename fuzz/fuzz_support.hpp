@@ -19,6 +19,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rampart/base/invalid.hpp"
 
@@ -32,6 +33,13 @@ namespace rampart::fuzz {
 // messages ("<case>", the study file's path); empty: none.
 void expect_refusal_or_success(std::string_view target,
                                std::string_view document,
+                               const std::function<void()>& body);
+
+// Same, for a command line: a fault of a whole file (the case file that
+// cannot be read) names it as the user wrote it, quoted ('cases/x.toml'),
+// so a refusal quoting one of `arguments` names what it refuses.
+void expect_refusal_or_success(std::string_view target,
+                               const std::vector<std::string>& arguments,
                                const std::function<void()>& body);
 
 // A module's validate() on options an adapter built: a refusal without a

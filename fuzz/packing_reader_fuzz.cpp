@@ -17,10 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
   } catch (const nlohmann::json::exception&) {
     return 0;
   }
-  rampart::fuzz::expect_refusal_or_success("packing_reader", {}, [&] {
-    (void)rampart::packing::packing_from_json(document);
-    if (document.is_object() && document.contains("particles"))
-      (void)rampart::packing::particles_from_json(document);
-  });
+  rampart::fuzz::expect_refusal_or_success(
+      "packing_reader", std::string_view(), [&] {
+        (void)rampart::packing::packing_from_json(document);
+        if (document.is_object() && document.contains("particles"))
+          (void)rampart::packing::particles_from_json(document);
+      });
   return 0;
 }

@@ -61,7 +61,7 @@ seed_study slurm_time_int "${head}[slurm]\ntime = 30\n"
 seed_study report_x_int "${head}[report]\nx = 3\n"
 seed_study slurm_partition_newline "${head}[slurm]\npartition = \"short\\\\n#SBATCH --uid=0\"\n"
 # After the study axis-product bound lands:
-# seed_study axes_product_1e12 "${head}[[axis]]\nkey = \"wall.friction\"\nfrom = 0.0\nto = 0.5\ncount = 1000000\n[[axis]]\nkey = \"wall.travel\"\nfrom = 0.01\nto = 0.05\ncount = 1000000\n"
+seed_study axes_product_1e12 "${head}[[axis]]\nkey = \"wall.friction\"\nfrom = 0.0\nto = 0.5\ncount = 1000000\n[[axis]]\nkey = \"wall.travel\"\nfrom = 0.01\nto = 0.05\ncount = 1000000\n"
 seed_study axis_count_huge "${head}[[axis]]\nkey = \"scene.seed\"\nfrom = 1\nto = 4294967296\n"
 seed_study zip_unequal "${head}combine = \"zip\"\n[[axis]]\nkey = \"wall.friction\"\nvalues = [0.1, 0.2]\n[[axis]]\nkey = \"scene.seed\"\nvalues = [1]\n"
 seed_study missing_base '[study]\nbase = "../no_such_case.toml"\n'
