@@ -5,8 +5,9 @@
 // folder (so `cases/wall.toml` is a shipped case). The chosen command's
 // body then runs as a dry run: case or study loaded with its --set
 // overrides, the scene's checks, the output folder's usability, the plan.
-// `theory`, which has no dry run (it computes closed forms only), is run
-// as it is: it prints and writes nothing but its table.
+// `theory`, which has no dry run, is parsed only: its body is the
+// computation (characteristics nets of a few hundred milliseconds), and
+// its options are CLI11's checked ranges.
 #include <unistd.h>
 
 #include <cstdint>
@@ -62,8 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
     // After a `--` the appended flag is a positional argument: a command
     // whose dry run is not on never runs here (it would compute).
     const CLI::Option* dry = c->app->get_option_no_throw("--dry-run");
-    if (dry != nullptr ? dry->count() == 0 : c->app->get_name() != "theory")
-      return;
+    if (dry == nullptr || dry->count() == 0) return;
     // The body itself, so that its exception reaches the finding rule
     // (Cli::run would map it to an exit code first).
     std::streambuf* saved_out = std::cout.rdbuf(out.rdbuf());
