@@ -229,10 +229,13 @@ void read_study_table(const fs::path& file, const toml::table& doc, Study* s) {
   if (!base)
     throw study_error(file, "study.base", "missing (the base case file)");
   s->base = file.parent_path() / *base;
-  if (!fs::exists(s->base))
-    throw study_error(
-        file, "study.base",
-        "\"" + *base + "\": no such file (" + s->base.string() + ")");
+  // The error_code form: a name the file system cannot even look up (too
+  // long, a loop of links) is the same refusal as a missing file.
+  std::error_code ec;
+  if (!fs::is_regular_file(s->base, ec))
+    throw study_error(file, "study.base",
+                      "\"" + *base + "\": no such file (" + s->base.string() +
+                          (ec ? ": " + ec.message() : std::string()) + ")");
   const std::string combine =
       string_field(file, "study.combine", study, "combine").value_or("product");
   if (combine != "product" && combine != "zip")
