@@ -45,11 +45,18 @@ test: build
 # The sanitizer suite: libraries, tests and the rampart binary built with
 # ASan + UBSan by gcc in their own folder, then every test but the labels
 # in SANITIZE_SKIP_LABELS (see docs/benchmarks.md for why and how long).
+# The tests matching SANITIZE_NO_LEAK_CHECK (the sweep under mpirun) run
+# with every check but the leak check: Open MPI's components leak at
+# MPI_Finalize and are unloaded before LeakSanitizer looks, so their
+# stacks name no module a suppression could match.
 SANITIZE_DIR ?= build-asan
 SANITIZE_SKIP_LABELS ?= tradeoff
-SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
-  LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \
+SANITIZE_NO_LEAK_CHECK ?= ^Sweep\.Mpi
+SANITIZE_ASAN := abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+SANITIZE_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+SANITIZE_CTEST := ctest --output-on-failure -j $(JOBS) \
+  $(if $(SANITIZE_SKIP_LABELS),-LE '$(subst $(eval) ,|,$(SANITIZE_SKIP_LABELS))')
 
 $(SANITIZE_DIR)/CMakeCache.txt:
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release \
@@ -57,12 +64,11 @@ $(SANITIZE_DIR)/CMakeCache.txt:
 
 test-sanitize: deps $(SANITIZE_DIR)/CMakeCache.txt
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) \
-	  $(if $(SANITIZE_SKIP_LABELS),-LE '$(subst $(eval) ,|,$(SANITIZE_SKIP_LABELS))')
+	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=1:$(SANITIZE_ASAN) \
+	  $(SANITIZE_CTEST) -E '$(SANITIZE_NO_LEAK_CHECK)'
+	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=0:$(SANITIZE_ASAN) \
+	  $(SANITIZE_CTEST) -R '$(SANITIZE_NO_LEAK_CHECK)'
 
-# The fuzz campaign (clang, libFuzzer, ASan + UBSan): FUZZ_RUNS executions
-# of each target; see fuzz/run_campaign.sh.
-FUZZ_RUNS ?= 1000000
 fuzz: deps
 	fuzz/run_campaign.sh $(FUZZ_RUNS)
 

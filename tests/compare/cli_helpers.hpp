@@ -1,7 +1,9 @@
 // Running the rampart executable from a test: exit code and output.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -9,6 +11,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace rampart_test {
 
@@ -39,9 +43,29 @@ inline CliRun run_command(const std::string& prefix, const std::string& args) {
 
 inline CliRun rampart(const std::string& args) { return run_command("", args); }
 
+// The folders fresh_dir() handed out in this process; removed at exit when
+// every test of the process passed (a failure leaves them to look at).
+struct ScratchFolders {
+  std::vector<fs::path> made;
+  ~ScratchFolders() {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    std::error_code ec;
+    for (const fs::path& d : made) fs::remove_all(d, ec);
+  }
+};
+
+inline ScratchFolders& scratch_folders() {
+  static ScratchFolders folders;
+  return folders;
+}
+
 inline fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rampart_cli_" + name);
+  // Named by the process too: ctest runs tests in parallel processes, and
+  // two of them sharing a folder would clear each other's files.
+  const fs::path d = fs::temp_directory_path() /
+                     ("rampart_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
+  scratch_folders().made.push_back(d);
   return d;
 }
 

@@ -223,11 +223,10 @@ TEST(DryRun, BiaxialStudyChecksItsRunFolders) {
 
 // Every computing command lists the flag in its --help.
 TEST(DryRun, HelpShowsTheFlag) {
-  for (const std::string& cmd :
-       {"run", "compare", "sweep", "bench tradeoff", "pack", "dem wall",
-        "dem biaxial", "dem biaxial-study", "dlo wall", "dlo blocks",
-        "dlo footing"}) {
-    const CliRun r = rampart(cmd + " --help");
+  for (const char* cmd : {"run", "compare", "sweep", "bench tradeoff", "pack",
+                          "dem wall", "dem biaxial", "dem biaxial-study",
+                          "dlo wall", "dlo blocks", "dlo footing"}) {
+    const CliRun r = rampart(std::string(cmd) + " --help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("--dry-run"), std::string::npos) << cmd;
   }

@@ -170,9 +170,11 @@ TEST(OutputContract, AKillDuringTheFinalWritesLeavesNoMarkerAndNothingStale) {
     ASSERT_TRUE(paused) << name << ": the run never reached its write";
     EXPECT_FALSE(fs::exists(out / "summary.json")) << name;
     EXPECT_EQ(temporaries(out).size(), 1u) << name;
-    for (const std::string& f : listing(out))
-      if (f.size() > 5 && f.substr(f.size() - 5) == ".json" && f[0] != '.')
+    for (const std::string& f : listing(out)) {
+      if (f.size() > 5 && f.substr(f.size() - 5) == ".json" && f[0] != '.') {
         EXPECT_NO_THROW(read_json(out / f)) << name << ": " << f;
+      }
+    }
 
     const CliRun next = rampart("run " + base + " --out " + out.string());
     ASSERT_EQ(next.code, 0) << next.out;

@@ -411,8 +411,7 @@ Case load_case_string(std::string_view text,
   return c;
 }
 
-Case load_case_file(const fs::path& path,
-                    const std::vector<std::string>& overrides) {
+std::string read_case_text(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     throw InputError("cannot read case file '" + path.string() +
@@ -428,7 +427,12 @@ Case load_case_file(const fs::path& path,
   if (in.bad()) {
     throw InputError("cannot read case file '" + path.string() + "'");
   }
-  return load_case_string(text.str(), overrides, path.string());
+  return text.str();
+}
+
+Case load_case_file(const fs::path& path,
+                    const std::vector<std::string>& overrides) {
+  return load_case_string(read_case_text(path), overrides, path.string());
 }
 
 fs::path write_resolved_case(const fs::path& dir, const Case& c) {

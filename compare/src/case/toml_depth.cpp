@@ -131,7 +131,8 @@ struct DepthScan {
 }  // namespace
 
 void check_toml_depth(std::string_view text, std::string_view source_name) {
-  DepthScan s{text};
+  DepthScan s;
+  s.text = text;
   while (s.at < text.size()) {
     s.step();
     if (s.depth() > kMaxTomlDepth) s.too_deep(source_name);

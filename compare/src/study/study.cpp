@@ -402,6 +402,13 @@ Study load_study(const fs::path& file) {
       if (d == 0) break;
     }
   }
+  // The base is read once; each case is its text with the case's overrides.
+  std::string base_text;
+  try {
+    base_text = read_case_text(s.base);
+  } catch (const InputError& e) {
+    throw study_error(file, "study.base", e.what());
+  }
   std::set<std::string> hashes;
   for (const std::vector<std::size_t>& p : points) {
     StudyCase sc;
@@ -411,7 +418,7 @@ Study load_study(const fs::path& file) {
       overrides.push_back(s.axes[a].key + "=" + sc.values.back());
     }
     try {
-      sc.resolved = load_case_file(s.base, overrides);
+      sc.resolved = load_case_string(base_text, overrides, s.base.string());
     } catch (const InputError& e) {
       std::string point;
       for (std::size_t a = 0; a < s.axes.size(); ++a)

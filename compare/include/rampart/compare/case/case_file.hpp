@@ -62,7 +62,12 @@ class Case {
 Case load_case_file(const std::filesystem::path& path,
                     const std::vector<std::string>& overrides = {});
 
-// Same for case text in memory; `source_name` prefixes error locations.
+// The text of a case file, for loading it many times over (a study's
+// cases). Throws InputError naming the file when it cannot be read.
+std::string read_case_text(const std::filesystem::path& path);
+
+// Same as load_case_file for case text in memory; `source_name` prefixes
+// error locations.
 Case load_case_string(std::string_view text,
                       const std::vector<std::string>& overrides = {},
                       std::string_view source_name = "<case>");
