@@ -391,6 +391,10 @@ TEST(CaseOverrides, UnknownOrMalformedAssignments) {
                        "--set 'wall.friction': expected key.path=value"));
   EXPECT_TRUE(
       Contains(override_error("=0.3").what(), "expected key.path=value"));
+  // With no key to blame, the option is named (error.json's "key").
+  EXPECT_EQ(override_error("=0.3").key(), "--set");
+  EXPECT_EQ(override_error("").key(), "--set");
+  EXPECT_EQ(override_error("wall.friction").key(), "wall.friction");
   EXPECT_TRUE(Contains(override_error("wall=0.3").what(),
                        "'wall' is a table, not a field"));
   EXPECT_TRUE(Contains(override_error("rampart.version=1").what(),

@@ -245,8 +245,9 @@ void apply_override(Case& c, const std::string& assignment) {
   const std::string key(trim(
       std::string_view(assignment).substr(0, std::min(eq, assignment.size()))));
   if (eq == std::string::npos || key.empty()) {
+    // No key to blame: the option itself is at fault.
     throw InputError("--set '" + assignment + "': expected key.path=value",
-                     key);
+                     key.empty() ? "--set" : key);
   }
   const std::string_view raw =
       trim(std::string_view(assignment).substr(eq + 1));
