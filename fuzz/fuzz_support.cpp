@@ -94,8 +94,9 @@ void expect_refusal_or_success(std::string_view target,
       target,
       [&](std::string_view message) {
         for (const std::string& a : arguments)
-          if (!a.empty() && message.find("'" + a + "'") != std::string::npos)
-            return true;
+          // An empty argument quoted ('') is named too: "cannot read case
+          // file ''" says what was given.
+          if (message.find("'" + a + "'") != std::string::npos) return true;
         return false;
       },
       body);
