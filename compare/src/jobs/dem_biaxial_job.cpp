@@ -110,17 +110,11 @@ ScenePlan plan_dem_biaxial_job(const Case& c) {
   plan.check(
       "biaxial scene options: every bound, the shearing within "
       "limits.max_steps");
-  double particles = 0;
-  if (const std::optional<ScenePlan> v =
-          plan_voronoi_backfill(c, biaxial_voronoi_sizing(c, o))) {
-    plan.append(*v, "backfill.");
-    particles = v->cost_of("cells");
-  } else {
-    particles = dem::biaxial_generated_particles(o);
-    plan.add_cost("particles", particles, "particles",
-                  "deposited: the sample (2 Wc high, plus 1.5 d) at solid "
-                  "fraction 0.8, +5 %");
-  }
+  const double particles = plan_backfill_particles(
+      plan, c, biaxial_voronoi_sizing(c, o),
+      [&] { return dem::biaxial_generated_particles(o); },
+      "deposited: the sample (2 Wc high, plus 1.5 d) at solid "
+      "fraction 0.8, +5 %");
   const double steps = std::ceil(dem::biaxial_shear_steps(o));
   plan.add_cost("shear_steps", steps, "steps",
                 "the protocol's axial strain x the sample height / the "

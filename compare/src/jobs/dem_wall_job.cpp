@@ -125,17 +125,11 @@ ScenePlan plan_dem_wall_job(const Case& c) {
   plan.scene = "wall";
   plan.check(
       "wall scene options: every bound, the motion within limits.max_steps");
-  double particles = 0;
-  if (const std::optional<ScenePlan> v =
-          plan_voronoi_backfill(c, wall_voronoi_sizing(c, o))) {
-    plan.append(*v, "backfill.");
-    particles = v->cost_of("cells");
-  } else {
-    particles = dem::wall_generated_particles(o);
-    plan.add_cost("particles", particles, "particles",
-                  "deposited before the trim: the fill (retained height, "
-                  "wall base in B, 1.5 d) over W at solid fraction 0.8, +5 %");
-  }
+  const double particles = plan_backfill_particles(
+      plan, c, wall_voronoi_sizing(c, o),
+      [&] { return dem::wall_generated_particles(o); },
+      "deposited before the trim: the fill (retained height, "
+      "wall base in B, 1.5 d) over W at solid fraction 0.8, +5 %");
   const double steps = std::ceil(dem::wall_travel_steps(o));
   plan.add_cost("motion_steps", steps, "steps",
                 "wall.travel x W / (wall.velocity x dem.dt), W = "

@@ -52,6 +52,19 @@ Case backfill_pack_case(const Case& c, const VoronoiSizing& sizing) {
 
 }  // namespace
 
+double plan_backfill_particles(ScenePlan& plan, const Case& c,
+                               const VoronoiSizing& sizing,
+                               const std::function<double()>& generated,
+                               const std::string& how) {
+  if (const std::optional<ScenePlan> v = plan_voronoi_backfill(c, sizing)) {
+    plan.append(*v, "backfill.");
+    return v->cost_of("cells");
+  }
+  const double particles = generated();
+  plan.add_cost("particles", particles, "particles", how);
+  return particles;
+}
+
 std::optional<ScenePlan> plan_voronoi_backfill(const Case& c,
                                                const VoronoiSizing& sizing) {
   if (c.get_string("particles.shape") != "voronoi") return std::nullopt;

@@ -17,8 +17,10 @@
 // welds vertices closer than 2.5 mm.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 
 #include "rampart/compare/case/case_file.hpp"
 #include "rampart/compare/core/scene_plan.hpp"
@@ -56,6 +58,15 @@ VoronoiSizing biaxial_voronoi_sizing(const Case& c,
 // nullopt when particles.shape is not "voronoi".
 std::optional<ScenePlan> plan_voronoi_backfill(const Case& c,
                                                const VoronoiSizing& sizing);
+
+// The particles a DEM scene's plan counts, added to `plan`: the Voronoi
+// cells (that plan appended under "backfill.") when the backfill is
+// tessellated, else `generated()` as the cost "particles", `how` its rule.
+// `generated` is called only then: it draws the scene's shape sample.
+double plan_backfill_particles(ScenePlan& plan, const Case& c,
+                               const VoronoiSizing& sizing,
+                               const std::function<double()>& generated,
+                               const std::string& how);
 
 // The Voronoi backfill of a case, or nullopt when particles.shape is not
 // "voronoi"; throws InputError naming the key.
