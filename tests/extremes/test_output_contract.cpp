@@ -55,10 +55,16 @@ fs::path case_dir(const std::string& name) {
   return d;
 }
 
+// The names under `dir`, relative to it. Read while a run may still be
+// writing: a temporary file can vanish between the listing and a look at
+// it, so the names are made relative lexically (no stat) and an entry that
+// went away ends nothing.
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    names.insert(fs::relative(e.path(), dir).string());
+  std::error_code ec;
+  fs::recursive_directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec))
+    names.insert(it->path().lexically_relative(dir).string());
   return names;
 }
 
