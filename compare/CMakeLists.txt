@@ -31,6 +31,7 @@ add_library(rampart_compare STATIC
   src/core/worker_pool.cpp
   src/figures/cairo_render.cpp
   src/figures/field_maps.cpp
+  src/figures/inline_svg.cpp
   src/figures/map_frame.cpp
   src/figures/particle_map.cpp
   src/figures/plot.cpp

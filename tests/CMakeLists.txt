@@ -40,6 +40,7 @@ rampart_test(test_compare compare
   compare/test_worker_pool.cpp
   compare/test_toml_depth.cpp
   compare/test_finite_summary.cpp
+  compare/test_inline_figures.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
@@ -55,6 +56,7 @@ target_compile_definitions(test_sweep PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_sweep rampart)
+target_link_libraries(test_sweep PRIVATE PkgConfig::CAIRO)
 
 # The speed-accuracy measurement on a small wall within a budget.
 rampart_test(test_tradeoff tradeoff compare/test_tradeoff.cpp)

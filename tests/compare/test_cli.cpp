@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cli_helpers.hpp"
+#include "html_checks.hpp"
 
 namespace fs = std::filesystem;
 
@@ -539,6 +540,13 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
       fs::absolute(d / "report.html").string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   EXPECT_GT(inked_pixels(shot), 20000);
+  // Every inlined figure has ids of its own and Chromium draws it as the
+  // figure alone (a page-wide glyph id would give it another's glyphs).
+  const std::string report = read_text(d / "report.html");
+  EXPECT_GE(svg_elements(report).size(), 5u);
+  EXPECT_EQ(id_problems(report), "");
+  fs::create_directories(d / "figure_check");
+  EXPECT_EQ(inline_figures_misdrawn(report, d / "figure_check"), 0);
 
   // A second run finds the biaxial test in its cache; it adds a rough
   // wall in both conditions to the K - tan(delta) series.

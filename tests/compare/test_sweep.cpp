@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cli_helpers.hpp"
+#include "html_checks.hpp"
 
 using namespace rampart_test;
 
@@ -42,7 +43,7 @@ key = "dlo.delta"
 values = [10]
 [report]
 x = "dlo.phi"
-y = ["K"]
+y = ["K", "active_discontinuities"]
 )";
 
 std::map<std::string, std::string> finished_records(const fs::path& out) {
@@ -158,6 +159,11 @@ TEST(Sweep, AKilledStudyResumesToTheUninterruptedTable) {
   for (const auto& [hash, text] : before) EXPECT_EQ(after.at(hash), text);
   EXPECT_EQ(read_text(out / "study.csv"), read_text(d / "whole" / "study.csv"));
   EXPECT_TRUE(fs::exists(out / "study_K.png"));
+  // Its two figures inlined in the study report keep their own glyphs.
+  const std::string report = read_text(out / "study_report.html");
+  ASSERT_EQ(svg_elements(report).size(), 2u);
+  EXPECT_EQ(id_problems(report), "");
+  EXPECT_EQ(inline_figures_misdrawn(report, d), 0);
   // Each case ran to its end once: the killed run left no record.
   for (const auto& [hash, text] : after) {
     EXPECT_NE(text.find("\"status\": \"done\""), std::string::npos) << hash;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "figures/html_text.hpp"
+#include "figures/inline_svg.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -17,12 +18,6 @@ std::string num(const json& v, const char* format = "%.3f") {
   char buf[40];
   std::snprintf(buf, sizeof buf, format, x);
   return buf;
-}
-
-// An SVG document as an inline element.
-std::string inline_svg(const std::string& svg) {
-  const auto at = svg.find("<svg");
-  return at == std::string::npos ? std::string() : svg.substr(at);
 }
 
 std::string interval(const json& m) {
@@ -102,8 +97,8 @@ void append_strength(const json& st, std::string* h) {
 // K against d/H and the DEM's K values with their intervals.
 void append_dem_k(const json& dem, const ReportFigures& figures,
                   std::string* h) {
-  *h += "<h2>K against wall displacement</h2>\n" + inline_svg(figures.k_vs_dh) +
-        "\n";
+  *h += "<h2>K against wall displacement</h2>\n" +
+        inline_svg(figures.k_vs_dh, "k-dh") + "\n";
   *h += "<table><tr><th>DEM (" + std::to_string(dem.value("seeds", 0)) +
         " seeds)</th><th>mean</th></tr>";
   *h += "<tr><td>K_peak</td><td>" + interval(dem["K_peak"]) + "</td></tr>";
@@ -124,8 +119,8 @@ void append_friction_series(const json& s, const ReportFigures& figures,
       "(discs) with their 95 % intervals over the seeds, at the friction "
       "mobilised there; the DLO at φ_crit and the mobilised δ (triangles); "
       "the theories at φ_crit for 0 ≤ δ ≤ φ_crit.</p>\n" +
-      inline_svg(figures.k_vs_tan_delta) + "\n" +
-      inline_svg(figures.delta_vs_delta_w) + "\n";
+      inline_svg(figures.k_vs_tan_delta, "k-tan") + "\n" +
+      inline_svg(figures.delta_vs_delta_w, "delta") + "\n";
   *h +=
       "<table><tr><th>condition</th><th>tan δ_w</th><th>K_peak</th><th>tan "
       "δ at peak</th><th>K_critical</th><th>tan δ critical</th><th>DLO "
@@ -177,7 +172,7 @@ void append_mechanism(const json& s, const ReportFigures& figures,
       "accumulated particle rotation (blue clockwise, red anticlockwise) "
       "near d/H = 2 %, with the Rankine rupture line from the wall toe "
       "(orange, 45° ∓ φ_crit/2).</p>\n" +
-      inline_svg(figures.mechanism) + "\n";
+      inline_svg(figures.mechanism, "mechanism") + "\n";
   if (s.contains("rupture_surface") && s["rupture_surface"].is_object())
     *h += "<p>Rupture surface at d/H = " +
           num(s["rupture_surface"]["d_over_H"], "%.3f") + ": measured " +
@@ -191,9 +186,11 @@ void append_mechanism(const json& s, const ReportFigures& figures,
 void append_maps(const ReportFigures& figures, std::string* h) {
   if (!figures.maps.empty()) {
     *h += "<h2>Particle maps</h2>\n";
-    for (const auto& [caption, svg] : figures.maps)
-      *h += "<figure>" + inline_svg(svg) + "<figcaption>" +
-            html_escape(caption) + "</figcaption></figure>\n";
+    for (std::size_t i = 0; i < figures.maps.size(); ++i) {
+      const auto& [caption, svg] = figures.maps[i];
+      *h += "<figure>" + inline_svg(svg, "map" + std::to_string(i)) +
+            "<figcaption>" + html_escape(caption) + "</figcaption></figure>\n";
+    }
   }
 }
 

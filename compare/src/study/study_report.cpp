@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "figures/html_text.hpp"
+#include "figures/inline_svg.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
 #include "rampart/compare/figures/plot.hpp"
@@ -166,15 +167,17 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
       std::replace(stem.begin(), stem.end(), '.', '_');
       write_plot(plot, out / stem);
       figures.push_back(stem + ".png");
-      const std::string svg = plot_svg(plot);
-      svgs += svg.substr(std::min(svg.size(), svg.find("<svg"))) + "\n";
+      svgs +=
+          inline_svg(plot_svg(plot), "fig" + std::to_string(figures.size())) +
+          "\n";
     }
 
   for (const NamedPlot& p : extra) {
     write_plot(p.plot, out / p.stem);
     figures.push_back(p.stem + ".png");
-    const std::string svg = plot_svg(p.plot);
-    svgs += svg.substr(std::min(svg.size(), svg.find("<svg"))) + "\n";
+    svgs +=
+        inline_svg(plot_svg(p.plot), "fig" + std::to_string(figures.size())) +
+        "\n";
   }
   const std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
