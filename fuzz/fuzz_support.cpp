@@ -93,10 +93,15 @@ void expect_refusal_or_success(std::string_view target,
   check_refusal(
       target,
       [&](std::string_view message) {
-        for (const std::string& a : arguments)
+        for (const std::string& a : arguments) {
           // An empty argument quoted ('') is named too: "cannot read case
-          // file ''" says what was given.
+          // file ''" says what was given; so is the value of --opt=value.
           if (message.find("'" + a + "'") != std::string::npos) return true;
+          const std::size_t eq = a.find('=');
+          if (a.rfind("--", 0) == 0 && eq != std::string::npos &&
+              message.find("'" + a.substr(eq + 1) + "'") != std::string::npos)
+            return true;
+        }
         return false;
       },
       body);
