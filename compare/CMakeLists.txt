@@ -28,6 +28,7 @@ add_library(rampart_compare STATIC
   src/core/output.cpp
   src/core/scene_plan.cpp
   src/core/statistics.cpp
+  src/core/warnings.cpp
   src/core/worker_pool.cpp
   src/figures/cairo_render.cpp
   src/figures/field_maps.cpp
@@ -46,6 +47,7 @@ add_library(rampart_compare STATIC
   src/jobs/strength_source.cpp
   src/jobs/voronoi_backfill.cpp
   src/pipeline/compare_figures.cpp
+  src/pipeline/compare_warnings.cpp
   src/pipeline/compare_job.cpp
   src/pipeline/compare_plan.cpp
   src/pipeline/dem_seeds.cpp

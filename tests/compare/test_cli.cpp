@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "cli_helpers.hpp"
@@ -47,6 +48,7 @@ TEST(Cli, PackWritesEveryOutputWithTheSummaryFields) {
   EXPECT_EQ(s["cells"], 96);
   EXPECT_NEAR(s["domain_area"].get<double>(), 96.0, 1e-12);
   EXPECT_GT(s["void_ratio"].get<double>(), 0.0);
+  EXPECT_EQ(s["warnings"], nlohmann::json::array());
   EXPECT_NE(r.out.find("\"cells\": 96"),
             std::string::npos);  // --json on stdout
 }
@@ -151,6 +153,7 @@ TEST(Cli, DloWallWritesTheSummaryAndMechanism) {
   EXPECT_NEAR(s["K"].get<double>(), 3.0, 3e-3);
   EXPECT_GE(s["K"].get<double>(), 3.0);
   EXPECT_EQ(s["termination"], "optimal");
+  EXPECT_EQ(s["warnings"], nlohmann::json::array());
 }
 
 // Invalid input exits 2 naming the option; a locked toe (no mechanism)
@@ -230,6 +233,29 @@ TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_GT(s["K_peak"].get<double>(),
             1.0);  // passive: above at-rest and Rankine-active values
+  // A backfill of 6 particle sizes warns so, with its height; --strict
+  // on the same case is exit 4 with every output written.
+  ASSERT_TRUE(s["warnings"].is_array());
+  bool small = false;
+  for (const auto& w : s["warnings"])
+    if (w["code"] == "small_backfill") {
+      small = true;
+      EXPECT_NEAR(w["particles_over_height"].get<double>(),
+                  s["H0"].get<double>() / s["particle_size"].get<double>(),
+                  1e-12);
+      EXPECT_LT(w["particles_over_height"].get<double>(), 12.0);
+    }
+  EXPECT_TRUE(small) << s["warnings"].dump();
+  EXPECT_NE(r.out.find("rampart: warning [small_backfill]"), std::string::npos);
+  const fs::path strict = fresh_dir("dem_wall_strict");
+  const CliRun st =
+      rampart("dem wall --case " + wall_case +
+              " --set wall.height_particles=6 --set wall.width_ratio=2.5 --set "
+              "wall.travel=0.02 --strict --out " +
+              strict.string());
+  EXPECT_EQ(st.code, 4) << st.out;
+  EXPECT_TRUE(fs::exists(strict / "summary.json"));
+  EXPECT_FALSE(fs::exists(strict / "error.json"));
   for (const auto& [set, key] :
        std::array<std::pair<const char*, const char*>, 2>{
            {{"--set wall.friction=1.5", "wall.friction"},
@@ -301,6 +327,11 @@ TEST(Cli, DemBiaxialRunsTheQuickCaseAndRejectsBadInput) {
   EXPECT_LT(s["phi_peak_deg"].get<double>(), 60.0);
   EXPECT_LT(s["inertial_number_max"].get<double>(), 1e-3);
   EXPECT_TRUE(s["G0"].is_null());  // strength protocol
+  // Its warnings say exactly whether the detector certified critical state.
+  bool uncertified = false;
+  for (const auto& w : s["warnings"])
+    uncertified |= w["code"] == "critical_state_not_reached";
+  EXPECT_EQ(uncertified, !s["critical_state_reached"].get<bool>());
   for (const auto& [set, key] :
        std::array<std::pair<const char*, const char*>, 3>{
            {{"--set biaxial.confining_pressure=-5",
@@ -505,8 +536,28 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   const auto s = read_json(d / "summary.json");
   EXPECT_EQ(s["dem"]["seeds"], 2);
   EXPECT_EQ(s["dem"]["K_peak"]["n"], 2);
-  EXPECT_LE(s["dem"]["K_peak"]["ci95_low"].get<double>(),
+  // Two seeds: no interval, the spread.
+  EXPECT_TRUE(s["dem"]["K_peak"]["ci95_low"].is_null());
+  EXPECT_LE(s["dem"]["K_peak"]["min"].get<double>(),
             s["dem"]["K_peak"]["mean"].get<double>());
+  EXPECT_GE(s["dem"]["K_peak"]["max"].get<double>(),
+            s["dem"]["K_peak"]["mean"].get<double>());
+  // The shrunk case warns of what it shrank: two seeds, a biaxial test
+  // stopped at 2 % strain, a backfill 6 particles high; and the design
+  // check's wall friction comes from the wall type.
+  std::set<std::string> codes;
+  for (const auto& w : s["warnings"]) {
+    codes.insert(w["code"].get<std::string>());
+    EXPECT_FALSE(w["message"].get<std::string>().empty());
+  }
+  for (const char* code : {"too_few_seeds", "critical_state_not_reached",
+                           "small_backfill", "design_delta_assumed"})
+    EXPECT_TRUE(codes.count(code)) << code << " in " << s["warnings"].dump();
+  for (const auto& w : s["warnings"])
+    if (w["code"] == "too_few_seeds") EXPECT_EQ(w["seeds"], 2);
+  EXPECT_NE(r.out.find("rampart: warning [too_few_seeds]"), std::string::npos);
+  EXPECT_NE(read_text(d / "report.html").find("validity warning"),
+            std::string::npos);
   EXPECT_EQ(s["strength"]["source"], "biaxial");
   EXPECT_FALSE(s["strength"]["reused"].get<bool>());  // a fresh cache
   // Five methods at four (phi, delta) pairs; smooth wall: every theory and
@@ -551,13 +602,18 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   // A second run finds the biaxial test in its cache; it adds a rough
   // wall in both conditions to the K - tan(delta) series.
   const fs::path d2 = fresh_dir("compare_again");
+  // With --strict its warnings are exit code 4, every output written and
+  // no error.json (the run itself finished).
   const CliRun again =
       rampart(quick +
               " --seeds 1 --set compare.wall_frictions=[0.3] --set "
-              "compare.conditions=both --cache " +
+              "compare.conditions=both --strict --cache " +
               (d / "cache").string() + " --out " + d2.string());
-  ASSERT_EQ(again.code, 0) << again.out;
+  ASSERT_EQ(again.code, 4) << again.out;
+  EXPECT_TRUE(fs::exists(d2 / "report.html"));
+  EXPECT_FALSE(fs::exists(d2 / "error.json"));
   const auto s2 = read_json(d2 / "summary.json");
+  EXPECT_FALSE(s2["warnings"].empty());
   EXPECT_TRUE(s2["strength"]["reused"].get<bool>());
   // B at 0 (the case's own) first, then B 0.3, A 0, A 0.3. Coulomb
   // friction bounds every contact's shear by its friction times its normal

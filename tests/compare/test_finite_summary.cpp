@@ -71,7 +71,7 @@ TEST(FiniteSummary, IntervalsAreNullOnlyWhereTheirCountSaysWhy) {
   EXPECT_TRUE(one["sd"].is_null());
   EXPECT_TRUE(one["ci95_low"].is_null());
   EXPECT_EQ(refusal(one), "");
-  const json bad = interval_json(mean_interval({2.0, kNaN}));
+  const json bad = interval_json(mean_interval({2.0, 3.0, kNaN}));
   EXPECT_NE(refusal({{"K_peak", bad}}).find("K_peak.ci95_high = nan"),
             std::string::npos);
 }

@@ -14,6 +14,7 @@
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
+#include "rampart/compare/core/warnings.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -188,6 +189,11 @@ BiaxialStudyRun read_biaxial_run(const fs::path& dir) {
     throw InputError(file.string() + ": the resolved \"case\" is missing");
   BiaxialStudyRun r;
   r.dir = dir.string();
+  // Computed again: a run written before warnings existed has none.
+  json checked = s;
+  checked.erase("warnings");
+  add_biaxial_warnings(checked);
+  r.warnings = checked["warnings"];
   try {
     r.kind = particle_kind_label(s["case"]);
     const json& b = s["case"].at("biaxial");
@@ -350,6 +356,10 @@ json run_biaxial_study(const std::vector<fs::path>& dirs, const fs::path& out) {
       {"fit_eq_6_12", fits["all"]["eq_6_12"]["status"]},
       {"rampart_version", kVersion},
   };
+  std::vector<std::pair<std::string, json>> run_warnings;
+  for (const BiaxialStudyRun& r : runs)
+    run_warnings.emplace_back(r.dir, r.warnings);
+  add_run_warning_counts(summary, run_warnings);
   require_finite_summary(summary);
   prepare_output_dir(out);
   write_file_atomic(out / "study.csv", study_csv(runs));

@@ -33,6 +33,12 @@ CLI::Option* add_json_flag(CLI::App* app, bool* json) {
   return app->add_flag("--json", *json, "print the summary JSON on stdout");
 }
 
+CLI::Option* add_strict_flag(CLI::App* app, bool* strict) {
+  return app->add_flag("--strict", *strict,
+                       "exit 4 when the summary has any validity warning "
+                       "(every output is written all the same)");
+}
+
 CLI::Option* add_dry_run_flag(CLI::App* app, bool* dry_run) {
   return app->add_flag(
       "--dry-run", *dry_run,
@@ -46,6 +52,7 @@ void add_case_file_options(CLI::App* app, CaseFileArgs* args) {
   add_set_option(app, &args->overrides);
   add_out_option(app, &args->out)->required();
   add_json_flag(app, &args->json);
+  add_strict_flag(app, &args->strict);
   add_dry_run_flag(app, &args->dry_run);
 }
 
@@ -117,9 +124,19 @@ void report_plan(const std::string& command, const rc::ScenePlan& plan,
               << " " << c.unit << " (" << c.how << ")\n";
 }
 
-void report(const nlohmann::json& summary, const fs::path& dir, bool json) {
+void report(const nlohmann::json& summary, const fs::path& dir, bool json,
+            bool strict) {
   if (json) std::cout << summary.dump(2) << "\n";
+  const nlohmann::json warnings =
+      summary.value("warnings", nlohmann::json::array());
+  for (const nlohmann::json& w : warnings)
+    std::cerr << "rampart: warning [" << w.value("code", "")
+              << "]: " << w.value("message", "") << "\n";
   std::cerr << "rampart: wrote " << dir.string() << "/ (summary.json)\n";
+  if (strict && !warnings.empty())
+    throw rc::WarningsError(std::to_string(warnings.size()) + " warning" +
+                            (warnings.size() == 1 ? "" : "s") +
+                            " and --strict (summary.json lists them)");
 }
 
 int report_failure(const std::exception& e,
@@ -129,6 +146,8 @@ int report_failure(const std::exception& e,
             << (code == rc::ExitCode::kInvalidInput ? "invalid input: " : "")
             << e.what() << "\n";
   if (out_dir) {
+    // Under --strict the run finished and its summary stands: no error.json.
+    if (code == rc::ExitCode::kWarnings) return static_cast<int>(code);
     try {
       rc::write_error_file(*out_dir, e);
     } catch (const std::exception&) {

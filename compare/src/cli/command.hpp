@@ -42,16 +42,21 @@ CLI::Option* add_set_option(CLI::App* app, std::vector<std::string>* set);
 // --json: the summary on stdout.
 CLI::Option* add_json_flag(CLI::App* app, bool* json);
 
+// --strict: any validity warning of the run's summary is exit code 4 (the
+// outputs written all the same), for scripted pipelines.
+CLI::Option* add_strict_flag(CLI::App* app, bool* strict);
+
 // --dry-run: every check the run would make, the plan, and nothing
 // computed or written (docs/user-guide.md, "Checking a run first").
 CLI::Option* add_dry_run_flag(CLI::App* app, bool* dry_run);
 
 // The options of a scene run from a case file: --case F (required),
-// --set k=v..., --out DIR (required), --json, --dry-run, in that order.
+// --set k=v..., --out DIR (required), --json, --strict, --dry-run, in
+// that order.
 struct CaseFileArgs {
   std::string case_path, out;
   std::vector<std::string> overrides;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 void add_case_file_options(CLI::App* app, CaseFileArgs* args);
 
@@ -81,9 +86,12 @@ void plan_or_run(const std::string& command, const std::filesystem::path& out,
 void report_plan(const std::string& command, const compare::ScenePlan& plan,
                  const compare::OutDirCheck& out, bool json);
 
-// The summary on stdout when --json was given; the folder on stderr.
+// The summary on stdout when --json was given; its validity warnings
+// ("rampart: warning [code]: message") and the folder on stderr. With
+// `strict` a summary with a warning throws WarningsError (exit 4) once
+// everything is written and said.
 void report(const nlohmann::json& summary, const std::filesystem::path& dir,
-            bool json);
+            bool json, bool strict);
 
 // Prints the failure on stderr ("rampart: invalid input: ..." for an
 // InputError), leaves error.json in `out_dir` when there is one, and

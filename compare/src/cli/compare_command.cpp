@@ -18,7 +18,7 @@ struct CompareArgs {
   std::vector<std::string> overrides;
   CaseOptionValues options;  // --seeds
   int jobs = 0;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 void run_compare(const CompareArgs& a) {
@@ -37,9 +37,10 @@ void run_compare(const CompareArgs& a) {
       "compare", dir, a.dry_run, a.json,
       [&] { return compare::plan_compare_job(c, dir, o); },
       [&] {
-        report(compare::run_compare_job(c, dir, o), dir, a.json);
+        const nlohmann::json summary = compare::run_compare_job(c, dir, o);
         std::cerr << "rampart: report: " << (dir / "report.html").string()
                   << "\n";
+        report(summary, dir, a.json, a.strict);
       });
 }
 
@@ -60,6 +61,7 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("--cache", a->cache,
                   "folder of cached biaxial runs (default OUT/cache)");
   add_json_flag(cmd, &a->json);
+  add_strict_flag(cmd, &a->strict);
   add_dry_run_flag(cmd, &a->dry_run);
   return {cmd, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_compare(*a); }};

@@ -11,7 +11,7 @@ namespace {
 struct BiaxialStudyArgs {
   std::vector<std::string> runs;
   std::string out;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 }  // namespace
@@ -26,6 +26,7 @@ Command add_biaxial_study_command(CLI::App& dem) {
       ->required();
   add_out_option(study, &a->out)->required();
   add_json_flag(study, &a->json);
+  add_strict_flag(study, &a->strict);
   add_dry_run_flag(study, &a->dry_run);
   return {study, [a] { return error_dir(a->out, a->dry_run); },
           [a] {
@@ -36,7 +37,7 @@ Command add_biaxial_study_command(CLI::App& dem) {
                 [&runs] { return compare::plan_biaxial_study(runs); },
                 [&] {
                   report(compare::run_biaxial_study(runs, a->out), a->out,
-                         a->json);
+                         a->json, a->strict);
                 });
           }};
 }

@@ -22,7 +22,8 @@ Command add_dem_wall_command(CLI::App& dem) {
                 "dem wall", a->out, a->dry_run, a->json,
                 [&c] { return compare::plan_dem_wall_job(c); },
                 [&] {
-                  report(compare::run_dem_wall_job(c, a->out), a->out, a->json);
+                  report(compare::run_dem_wall_job(c, a->out), a->out, a->json,
+                         a->strict);
                 });
           }};
 }

@@ -13,7 +13,7 @@ namespace {
 struct DloBlocksArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 void run_dlo_blocks(const DloBlocksArgs& a) {
@@ -25,7 +25,10 @@ void run_dlo_blocks(const DloBlocksArgs& a) {
     plan_or_run(
         "dlo blocks", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_dlo_blocks_job(c); },
-        [&] { report(compare::run_dlo_blocks_job(c, a.out), a.out, a.json); });
+        [&] {
+          report(compare::run_dlo_blocks_job(c, a.out), a.out, a.json,
+                 a.strict);
+        });
   } catch (const compare::InputError& e) {
     throw with_option_names("dlo blocks", e);
   }
@@ -42,6 +45,7 @@ Command add_dlo_blocks_command(CLI::App& dlo) {
   add_case_options(blocks, "dlo blocks", &a->options);
   add_out_option(blocks, &a->out)->required();
   add_json_flag(blocks, &a->json);
+  add_strict_flag(blocks, &a->strict);
   add_dry_run_flag(blocks, &a->dry_run);
   return {blocks, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_blocks(*a); }};

@@ -13,7 +13,7 @@ namespace {
 struct DloFootingArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 void run_dlo_footing(const DloFootingArgs& a) {
@@ -25,7 +25,10 @@ void run_dlo_footing(const DloFootingArgs& a) {
     plan_or_run(
         "dlo footing", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_dlo_footing_job(c); },
-        [&] { report(compare::run_dlo_footing_job(c, a.out), a.out, a.json); });
+        [&] {
+          report(compare::run_dlo_footing_job(c, a.out), a.out, a.json,
+                 a.strict);
+        });
   } catch (const compare::InputError& e) {
     throw with_option_names("dlo footing", e);
   }
@@ -40,6 +43,7 @@ Command add_dlo_footing_command(CLI::App& dlo) {
   add_case_options(footing, "dlo footing", &a->options);
   add_out_option(footing, &a->out)->required();
   add_json_flag(footing, &a->json);
+  add_strict_flag(footing, &a->strict);
   add_dry_run_flag(footing, &a->dry_run);
   return {footing, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_footing(*a); }};

@@ -13,7 +13,7 @@ namespace {
 struct DloWallArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 // The case file's 0 ("from the wall") is no value to type: on the command
@@ -49,7 +49,9 @@ void run_dlo_wall(const DloWallArgs& a) {
     plan_or_run(
         "dlo wall", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_dlo_wall_job(c); },
-        [&] { report(compare::run_dlo_wall_job(c, a.out), a.out, a.json); });
+        [&] {
+          report(compare::run_dlo_wall_job(c, a.out), a.out, a.json, a.strict);
+        });
   } catch (const compare::InputError& e) {
     throw with_option_names("dlo wall", e);
   }
@@ -65,6 +67,7 @@ Command add_dlo_wall_command(CLI::App& dlo) {
   wall->get_option("--adaptive")->excludes(wall->get_option("--full"));
   add_out_option(wall, &a->out)->required();
   add_json_flag(wall, &a->json);
+  add_strict_flag(wall, &a->strict);
   add_dry_run_flag(wall, &a->dry_run);
   return {wall, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_wall(*a); }};

@@ -13,7 +13,7 @@ namespace {
 struct PackArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 void run_pack(const PackArgs& a) {
@@ -25,7 +25,9 @@ void run_pack(const PackArgs& a) {
     plan_or_run(
         "pack", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_pack_job(c); },
-        [&] { report(compare::run_pack_job(c, a.out), a.out, a.json); });
+        [&] {
+          report(compare::run_pack_job(c, a.out), a.out, a.json, a.strict);
+        });
   } catch (const compare::InputError& e) {
     throw with_option_names("pack", e);
   }
@@ -43,6 +45,7 @@ Command add_pack_command(CLI::App& app) {
       ->excludes(pack->get_option("--imc-circularity"));
   add_out_option(pack, &a->out)->required();
   add_json_flag(pack, &a->json);
+  add_strict_flag(pack, &a->strict);
   add_dry_run_flag(pack, &a->dry_run);
   return {pack, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_pack(*a); }};

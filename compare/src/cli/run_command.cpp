@@ -17,7 +17,7 @@ struct RunArgs {
   std::string case_path;  // empty: the built-in default comparison
   std::string out;        // empty: out/<case name>
   std::vector<std::string> overrides;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 fs::path out_dir_of(const RunArgs& a) {
@@ -36,7 +36,7 @@ void run_case(const RunArgs& a) {
       [&] { return compare::plan_scene(c, dir); },
       [&] {
         const nlohmann::json s = compare::run_scene(c, dir);
-        report(s, dir, a.json);
+        report(s, dir, a.json, a.strict);
         if (s.value("scene", "") == "compare")
           std::cerr << "rampart: report: " << (dir / "report.html").string()
                     << "\n";
@@ -55,6 +55,7 @@ Command add_run_command(CLI::App& app) {
   add_out_option(run, &a->out, "output folder (default out/<case name>)");
   add_set_option(run, &a->overrides);
   add_json_flag(run, &a->json);
+  add_strict_flag(run, &a->strict);
   add_dry_run_flag(run, &a->dry_run);
   return {run, [a] { return error_dir(out_dir_of(*a), a->dry_run); },
           [a] { run_case(*a); }};

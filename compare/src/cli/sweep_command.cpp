@@ -24,7 +24,7 @@ struct SweepArgs {
   std::string study, out, shard;
   int jobs = 0;
   bool retry_failed = false, collect = false, emit_slurm = false, mpi = false,
-       json = false, dry_run = false;
+       json = false, dry_run = false, strict = false;
 };
 
 // The cases this invocation runs: the shard's, or all of them.
@@ -124,13 +124,13 @@ void run_study(const rc::Study& study, const SweepArgs& a) {
     return;
   }
   if (a.collect) {
-    report(rc::collect_study(study, dir), dir, a.json);
+    report(rc::collect_study(study, dir), dir, a.json, a.strict);
     return;
   }
   if (a.mpi) {
     const nlohmann::json r =
         rc::run_sweep_mpi(study, dir, a.retry_failed, rc::run_study_scene);
-    if (!r.contains("rank")) report(r, dir, a.json);  // rank 0 only
+    if (!r.contains("rank")) report(r, dir, a.json, a.strict);  // rank 0 only
     return;
   }
   rc::SweepOptions o;
@@ -138,7 +138,7 @@ void run_study(const rc::Study& study, const SweepArgs& a) {
   o.retry_failed = a.retry_failed;
   o.run_case = rc::run_study_scene;
   if (!a.shard.empty()) o.shard = rc::parse_shard(a.shard);
-  report(rc::run_sweep(study, dir, o), dir, a.json);
+  report(rc::run_sweep(study, dir, o), dir, a.json, a.strict);
 }
 
 }  // namespace
@@ -170,6 +170,7 @@ Command add_sweep_command(CLI::App& app) {
   collect->excludes(slurm)->excludes(mpi);
   slurm->excludes(mpi);
   add_json_flag(sweep, &a->json);
+  add_strict_flag(sweep, &a->strict);
   add_dry_run_flag(sweep, &a->dry_run);
   return {sweep, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_sweep(*a); }};

@@ -16,7 +16,7 @@ struct TradeoffArgs {
   std::string case_path, out;  // case empty: the built-in default
   std::vector<std::string> overrides;
   compare::TradeoffOptions options;
-  bool json = false, dry_run = false;
+  bool json = false, dry_run = false, strict = false;
 };
 
 void run_tradeoff(const TradeoffArgs& a) {
@@ -26,7 +26,7 @@ void run_tradeoff(const TradeoffArgs& a) {
       "bench tradeoff", dir, a.dry_run, a.json,
       [&] { return compare::plan_tradeoff(c, a.options); },
       [&] {
-        report(compare::run_tradeoff(c, dir, a.options), dir, a.json);
+        report(compare::run_tradeoff(c, dir, a.options), dir, a.json, a.strict);
         std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string()
                   << "\n";
       });
@@ -55,6 +55,7 @@ Command add_tradeoff_command(CLI::App& bench) {
   add_set_option(cmd, &a->overrides);
   add_out_option(cmd, &a->out)->required();
   add_json_flag(cmd, &a->json);
+  add_strict_flag(cmd, &a->strict);
   add_dry_run_flag(cmd, &a->dry_run);
   return {cmd, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_tradeoff(*a); }};

@@ -143,6 +143,8 @@ std::string_view exit_code_name(ExitCode code) {
       return "invalid_input";
     case ExitCode::kSolveFailed:
       return "solve_failed";
+    case ExitCode::kWarnings:
+      return "warnings";
     case ExitCode::kFolderOwned:
       return "folder_owned";
   }
@@ -161,6 +163,9 @@ InputError::InputError(const Invalid& why, std::string key,
 
 SolveError::SolveError(const std::string& message)
     : Error(ExitCode::kSolveFailed, message) {}
+
+WarningsError::WarningsError(const std::string& message)
+    : Error(ExitCode::kWarnings, message) {}
 
 OutputError::OutputError(const std::string& message)
     : Error(ExitCode::kFailure, message) {}

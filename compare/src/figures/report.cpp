@@ -20,11 +20,18 @@ std::string num(const json& v, const char* format = "%.3f") {
   return buf;
 }
 
+// A mean with its 95 % interval over the seeds, or with fewer than three
+// seeds the range they span (statistics.hpp).
 std::string interval(const json& m) {
   std::string t = num(m["mean"]);
   if (m["ci95_low"].is_number())
-    t += " <span class=\"ci\">(95 % CI " + num(m["ci95_low"]) + " – " +
+    t += " <span class=\"ci\">(95 % CI " + num(m["ci95_low"]) +
+         (m.value("ci95_low_capped", false) ? " (capped at 0)" : "") + " – " +
          num(m["ci95_high"]) + ")</span>";
+  else if (m.value("n", 0) >= 2)
+    t += " <span class=\"ci\">(" + std::to_string(m["n"].get<int>()) +
+         " seeds, range " + num(m["min"]) + " – " + num(m["max"]) +
+         "; too few for an interval)</span>";
   return t;
 }
 
@@ -61,12 +68,38 @@ void append_head(const json& s, std::string* h) {
       "td,th{border:1px solid #bbb;padding:0.2rem 0.5rem;text-align:right}\n"
       "th{background:#f2f2f2}td:first-child,th:first-child{text-align:left}\n"
       ".ci{color:#666;font-size:0.85em}svg{max-width:100%;height:auto}\n"
+      ".warnings{border:2px solid #b35900;background:#fff4e6;padding:0 1rem;"
+      "margin:1rem 0}.warnings h2{border:none;color:#b35900}"
+      ".warnings code{font-weight:bold;font-size:1em}\n"
+      ".ok{border-left:4px solid #2e7d32;padding-left:0.5rem}\n"
       "pre{background:#f7f7f7;padding:0.5rem;font-size:0.8rem;overflow:auto}\n"
       "@media print{body{max-width:none}details{display:none}}\n"
       "</style></head><body>\n";
   *h += "<h1>Earth pressure on a " + html_escape(s.value("mode", "")) +
         " wall (condition " + html_escape(s.value("condition", "")) +
         "): DEM, limit analysis and theory</h1>\n";
+}
+
+// The summary's validity warnings, first thing on the page: what to
+// weigh before any number below (core/warnings.hpp).
+void append_warnings(const json& s, std::string* h) {
+  const json warnings = s.value("warnings", json::array());
+  if (warnings.empty()) {
+    *h +=
+        "<p class=\"ok\">No validity warnings: every check rampart makes "
+        "on this comparison passed (docs/user-guide.md, \"Warnings\").</p>\n";
+    return;
+  }
+  *h += "<div class=\"warnings\"><h2>" + std::to_string(warnings.size()) +
+        " validity warning" + (warnings.size() == 1 ? "" : "s") +
+        "</h2>\n<ul>\n";
+  for (const json& w : warnings)
+    *h += "<li><code>" + html_escape(w.value("code", "")) + "</code> " +
+          html_escape(w.value("message", "")) + "</li>\n";
+  *h +=
+      "</ul>\n<p>Each is explained in docs/user-guide.md, \"Warnings\"; "
+      "summary.json lists them with the numbers that raised them.</p>"
+      "</div>\n";
 }
 
 // The resolved case, folded away.
@@ -116,7 +149,8 @@ void append_friction_series(const json& s, const ReportFigures& figures,
   *h +=
       "<h2>K and wall friction</h2>\n<p>Each wall friction (and condition) "
       "of the series: the DEM's K at peak (rings) and at critical state "
-      "(discs) with their 95 % intervals over the seeds, at the friction "
+      "(discs) with their 95 % intervals over the seeds (the range of the "
+      "seeds when there are fewer than three), at the friction "
       "mobilised there; the DLO at φ_crit and the mobilised δ (triangles); "
       "the theories at φ_crit for 0 ≤ δ ≤ φ_crit.</p>\n" +
       inline_svg(figures.k_vs_tan_delta, "k-tan") + "\n" +
@@ -265,6 +299,7 @@ std::string report_html(const json& s, const ReportFigures& figures,
   const json& dem = s["dem"];
   std::string h;
   append_head(s, &h);
+  append_warnings(s, &h);
   append_inputs(resolved_case, &h);
   append_strength(st, &h);
   append_dem_k(dem, figures, &h);

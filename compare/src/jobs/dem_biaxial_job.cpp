@@ -11,6 +11,7 @@
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
+#include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 
 namespace rampart::compare {
@@ -164,6 +165,7 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
+  add_biaxial_warnings(summary);
   // G0 is null unless biaxial.protocol = "small-strain" (the "protocol"
   // beside it says which); no other number may be missing.
   require_finite_summary(summary);

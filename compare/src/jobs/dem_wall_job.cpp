@@ -13,6 +13,7 @@
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
+#include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 #include "rampart/theory/earth_pressure.hpp"
 
@@ -170,13 +171,6 @@ nlohmann::json run_dem_wall_job(const Case& c,
                      dem::termination_name(r.status.kind) + ": " +
                      r.status.message);
 
-  if (!r.summary.quasi_static)
-    std::fprintf(stderr,
-                 "rampart: warning: the wall's inertial number %.2g is above "
-                 "the quasi-static limit 1e-3 (Li 2020, eq 5.2): K includes "
-                 "inertia; a slower wall.velocity or a taller backfill "
-                 "lowers it\n",
-                 r.summary.inertial_number);
   CsvWriter series(kSeriesColumns);
   for (const dem::WallRow& row : r.rows) series.add_row(series_row(row));
   // The scene's result, and what the case layer knows of the run.
@@ -189,6 +183,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
+  add_dem_wall_warnings(summary);
   // K at d/H = 0.5 % exists only if the wall got there; any other
   // non-finite number is a failed run.
   set_result(summary, "K_at_0.5pct", r.summary.K_at_half_percent,

@@ -187,6 +187,7 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
   // The solve's result, the problem's size and the wall's geometry, and
   // what the case layer knows of the run.
   nlohmann::json summary = r;
+  summary["warnings"] = nlohmann::json::array();
   summary.update(nlohmann::json(problem));
   summary.update(nlohmann::json(g));
   summary["scene"] = "dlo-blocks";

@@ -47,6 +47,9 @@ constexpr CaseKey kSolverKeys[] = {
 nlohmann::json solve_summary(const dlo::DloResult& r,
                              const dlo::DloOptions& o) {
   nlohmann::json s = r;
+  // A solve that returns converged (an adaptive run out of rounds fails,
+  // exit 3): no warning of its own.
+  s["warnings"] = nlohmann::json::array();
   s["solver"] = o.solver;
   s["adaptive"] = o.adaptive;
   s["rampart_version"] = kVersion;

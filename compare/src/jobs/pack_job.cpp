@@ -171,6 +171,7 @@ PackResult make_pack(const Case& c) {
   // The packing's statistics and what became of the seeds, and what the
   // case layer knows of the run.
   nlohmann::json s = pk::packing_statistics(out.packing);
+  s["warnings"] = nlohmann::json::array();
   s["scene"] = "pack";
   s["rampart_version"] = kVersion;
   s["seeds"] = report;

@@ -27,6 +27,8 @@
 //   blocks     -> the block analysis' K over the seeds, as a row
 //   design     -> EC7 DA1 C1/C2 design K_p (passive only) for k = 2/3
 //                 and 1
+//   warnings   -> the validity warnings of every stage's numbers
+//                 (compare_warnings.hpp)
 //   outputs    -> K_vs_dH.{png,pdf,svg}, the particle maps of the first
 //                 seed's snapshots and the mechanism overlay
 //                 (compare_figures.hpp), comparison.csv,
@@ -44,6 +46,7 @@
 #include <vector>
 
 #include "pipeline/compare_figures.hpp"
+#include "pipeline/compare_warnings.hpp"
 #include "pipeline/dem_seeds.hpp"
 #include "pipeline/finished_run.hpp"
 #include "pipeline/friction_series.hpp"
@@ -106,6 +109,7 @@ struct CompareState {
   // strength
   double phi_peak = 0, phi_crit = 0;  // deg
   json strength;
+  json biaxial;  // the biaxial test's summary; null: phi from the case
   // dem
   std::vector<DemStats> stats;  // per configuration
   json dem_summary;
@@ -126,6 +130,8 @@ struct CompareState {
   FrictionFigures friction_figures;
   // design
   json design = json::array();
+  // warnings
+  json warnings = json::array();
 
   const DemStats& own() const { return stats[0]; }
 };
@@ -209,6 +215,7 @@ void read_strength(CompareState& s) {
     return;
   }
   const json b = cached_biaxial_summary(s.c, s.cache);
+  s.biaxial = b;
   s.phi_peak = b.at("phi_peak_deg").get<double>();
   s.phi_crit = b.at("phi_crit_deg").get<double>();
   s.strength = {
@@ -407,7 +414,7 @@ void block_rows(CompareState& s) {
   std::vector<double> kb;
   for (const fs::path& d : s.block_dirs)
     kb.push_back(required_json(d / "summary.json").at("K").get<double>());
-  const MeanInterval m = mean_interval(kb);
+  const MeanInterval m = positive_mean_interval(kb);
   s.blocks = {{"K", interval_json(m)}, {"runs", kb.size()}};
   // The blocks' strength is the interface friction, not a soil phi.
   const PhiDelta q{"interface", "wall",
@@ -478,9 +485,36 @@ void design_check(CompareState& s) {
     s.design.push_back(design_for_wall(s, label, k, dlo_K));
 }
 
+// Every validity warning of the comparison (compare_warnings.hpp).
+void warnings(CompareState& s) {
+  CompareWarningInputs in;
+  in.biaxial = s.biaxial;
+  for (std::size_t k = 0; k < s.configs.size(); ++k) {
+    in.configuration_names.push_back(
+        fs::relative(s.configs[k].seed_dirs[0].parent_path(), s.dir).string());
+    in.stats.push_back(&s.stats[k]);
+  }
+  const std::int64_t seed0 = s.c.get_int("scene.seed");
+  for (int i = 0; i < s.seeds; ++i) in.seeds.push_back(seed0 + i);
+  in.dlo_failures = s.dlo_failures;
+  in.design = !s.design.empty();
+  in.wall_delta_deg = deg(std::atan(s.c.get_double("wall.friction")));
+  in.mobilised_delta_deg = s.own().delta_mob.mean;
+  for (const json& wall : s.design)
+    for (const json& combo : wall["combinations"])
+      in.design_delta_deg.emplace_back(
+          wall["wall"].get<std::string>() + ", " +
+              combo["combination"].get<std::string>(),
+          combo["delta_d"].get<double>());
+  json holder = json::object();
+  add_compare_warnings(holder, in);
+  s.warnings = holder["warnings"];
+}
+
 json summary_json(const CompareState& s, const SnapshotMaps& maps) {
   const std::string condition = dem::wall_condition_name(s.wall.wall.condition);
   return {{"scene", "compare"},
+          {"warnings", s.warnings},
           {"mode", s.passive ? "passive" : "active"},
           {"condition", condition},
           {"strength", s.strength},
@@ -543,6 +577,7 @@ json run_compare_job(const Case& input, const fs::path& dir,
   friction_series(s);
   block_rows(s);
   design_check(s);
+  warnings(s);
   return write_outputs(s);
 }
 

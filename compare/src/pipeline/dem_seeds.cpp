@@ -93,16 +93,17 @@ DemStats read_dem_stats(const std::vector<fs::path>& seed_dirs) {
     out.particle_size = s.at("particle_size").get<double>();
     out.particles += s.at("particles").get<int>();
     out.seconds += s.at("seconds").get<double>();
+    out.inertial_numbers.push_back(s.value("inertial_number", 0.0));
     DemCurve curve;
     if (const auto tan = read_curve(d / "series.csv", curve))
       tan_peak.push_back(*tan);
     out.curves.push_back(std::move(curve));
   }
-  out.k_peak = mean_interval(k_peak);
-  out.k_crit = mean_interval(k_crit);
-  out.k_half = mean_interval(k_half);
+  out.k_peak = positive_mean_interval(k_peak);
+  out.k_crit = positive_mean_interval(k_crit);
+  out.k_half = positive_mean_interval(k_half);
   out.delta_mob = mean_interval(delta_mob);
-  out.dh_peak = mean_interval(dh_peak);
+  out.dh_peak = positive_mean_interval(dh_peak);
   out.tan_delta_peak = mean_interval(tan_peak);
   out.tan_delta_crit = mean_interval(tan_crit);
   out.H0 = mean_interval(h0).mean;

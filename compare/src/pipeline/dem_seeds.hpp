@@ -41,8 +41,9 @@ struct DemStats {
   MeanInterval k_peak, k_crit, k_half, delta_mob, dh_peak;
   MeanInterval tan_delta_peak, tan_delta_crit;
   double H0 = 0, W = 0, particle_size = 0, seconds = 0;
-  int particles = 0;             // summed over the seeds
-  std::vector<DemCurve> curves;  // one per seed
+  int particles = 0;                     // summed over the seeds
+  std::vector<DemCurve> curves;          // one per seed
+  std::vector<double> inertial_numbers;  // the wall's I, one per seed
 };
 
 // Reads each seed's summary.json and series.csv; throws OutputError when

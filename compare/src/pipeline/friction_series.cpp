@@ -34,8 +34,8 @@ PlotSeries dem_series(const std::vector<FrictionSeriesPoint>& points,
     if (p.condition != condition) continue;
     s.x.push_back((p.*x).mean);
     s.y.push_back((p.*y).mean);
-    s.y_low.push_back((p.*y).low());
-    s.y_high.push_back((p.*y).high());
+    s.y_low.push_back((p.*y).band_low());
+    s.y_high.push_back((p.*y).band_high());
   }
   return s;
 }
@@ -158,8 +158,8 @@ Plot delta_vs_wall_friction_plot(const std::vector<FrictionSeriesPoint>& points,
         const MeanInterval& m = peak ? p.tan_delta_peak : p.tan_delta_critical;
         s.x.push_back(p.wall_friction);
         s.y.push_back(m.mean);
-        s.y_low.push_back(m.low());
-        s.y_high.push_back(m.high());
+        s.y_low.push_back(m.band_low());
+        s.y_high.push_back(m.band_high());
       }
       plot.series.push_back(std::move(s));
     }

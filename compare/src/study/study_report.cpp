@@ -98,6 +98,9 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
           std::snprintf(cell, sizeof cell, "–");
         else if (m.n == 1)
           std::snprintf(cell, sizeof cell, "%.4g (1)", m.mean);
+        else if (!m.shown())
+          std::snprintf(cell, sizeof cell, "%.4g (%d; range %.4g – %.4g)",
+                        m.mean, m.n, m.min, m.max);
         else
           std::snprintf(cell, sizeof cell, "%.4g (%d; %.4g – %.4g)", m.mean,
                         m.n, m.low(), m.high());
@@ -157,8 +160,8 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
                 x_axis >= 0 ? mean_interval(ys) : mean_interval({ys[r]});
             s.x.push_back(xv);
             s.y.push_back(m.mean);
-            s.y_low.push_back(m.low());
-            s.y_high.push_back(m.high());
+            s.y_low.push_back(m.band_low());
+            s.y_high.push_back(m.band_high());
           }
         plot.series.push_back(std::move(s));
       }

@@ -13,6 +13,7 @@
 #include "rampart/compare/biaxial/biaxial_study.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/folder_lock.hpp"
+#include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "study/script_words.hpp"
 #include "study/study_report.hpp"
@@ -93,6 +94,8 @@ struct CollectedRuns {
   std::vector<std::map<std::string, std::string>> rows;
   std::set<std::string> names, timing_names;  // every field seen, by kind
   std::size_t done = 0, failed = 0, missing = 0;
+  // Each finished run's folder name and its summary's warnings.
+  std::vector<std::pair<std::string, json>> warnings;
 };
 
 CollectedRuns read_runs(const Study& study, const fs::path& out) {
@@ -106,6 +109,9 @@ CollectedRuns read_runs(const Study& study, const fs::path& out) {
     if (s == RunState::kDone) {
       const json summary = *read_json_file(run_dir(out, c) / "summary.json");
       flatten(summary, "", prefix, &f);
+      const json w = summary.value("warnings", json::array());
+      f["warnings"] = warning_codes(w);
+      runs.warnings.emplace_back(run_dir(out, c).filename().string(), w);
     }
     for (const auto& [k, v] : f)
       (is_timing(k) ? runs.timing_names : runs.names).insert(k);
@@ -370,6 +376,7 @@ json collect_study(const Study& study, const fs::path& out) {
                   {"failed", runs.failed},
                   {"missing", runs.missing},
                   {"rampart_version", kVersion}};
+  add_run_warning_counts(summary, runs.warnings);
   std::vector<NamedPlot> extra;
   // A biaxial study: the small-strain fits over its finished runs.
   if (!study.cases.empty() &&

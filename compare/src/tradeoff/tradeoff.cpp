@@ -15,6 +15,7 @@
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
+#include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "rampart/compare/jobs/dlo_job.hpp"
 #include "rampart/compare/jobs/strength_source.hpp"
@@ -201,6 +202,17 @@ class Tradeoff {
     std::map<std::string, int> status;
     for (const TradeoffRow& r : rows) ++status[r.status];
     summary["status"] = status;
+    // What the settings' runs warn of (a fast setting may not be
+    // quasi-static), counted by code.
+    std::vector<std::pair<std::string, json>> run_warnings;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out_ / "runs", ec))
+      if (const auto run = read_json_file(e.path() / "summary.json"))
+        run_warnings.emplace_back(e.path().filename().string(),
+                                  run->value("warnings", json::array()));
+    std::sort(run_warnings.begin(), run_warnings.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    add_run_warning_counts(summary, run_warnings);
     // The settings' NaNs (a knob not run) stay in the tables; the summary's
     // numbers are all measured.
     require_finite_summary(summary);

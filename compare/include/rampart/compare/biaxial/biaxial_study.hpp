@@ -32,6 +32,7 @@ struct BiaxialStudyRun {
   double coordination_crit = 0.0;
   double G0 = 0.0;  // Pa; 0 unless the small-strain protocol ran
   double seconds = 0.0;
+  nlohmann::json warnings;  // computed again from the run's summary
 };
 
 // Label of the particles a resolved case (its JSON form) describes:

@@ -21,13 +21,14 @@ enum class ExitCode {
   kFailure = 1,       // anything else (I/O, internal errors)
   kInvalidInput = 2,  // the message names the field and the rule
   kSolveFailed = 3,   // infeasible, unbounded, blow-up: the message says which
+  kWarnings = 4,      // --strict: the run finished with validity warnings
   // A sweep's worker found its run folder owned by another live process
   // (core/folder_lock.hpp) and left it alone; never rampart's own exit code.
   kFolderOwned = 75,
 };
 
 // Short machine-readable name for error.json: "ok", "failure",
-// "invalid_input", "solve_failed", "folder_owned".
+// "invalid_input", "solve_failed", "warnings", "folder_owned".
 std::string_view exit_code_name(ExitCode code);
 
 // Base of every error the CLI maps to an exit code.
@@ -59,6 +60,12 @@ class InputError : public Error {
 class SolveError : public Error {
  public:
   explicit SolveError(const std::string& message);
+};
+
+// --strict and the finished run's summary has validity warnings (exit 4).
+class WarningsError : public Error {
+ public:
+  explicit WarningsError(const std::string& message);
 };
 
 // Writing results failed (exit 1); the message names the file and the step.

@@ -1,0 +1,127 @@
+#include "rampart/compare/core/warnings.hpp"
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+namespace rampart::compare {
+
+using nlohmann::json;
+
+namespace {
+
+std::string g3(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+}  // namespace
+
+void ensure_warnings(json& summary) {
+  if (!summary.contains("warnings")) summary["warnings"] = json::array();
+}
+
+void add_warning(json& summary, const std::string& code,
+                 const std::string& message, const json& numbers) {
+  ensure_warnings(summary);
+  json w = {{"code", code}, {"message", message}};
+  for (const auto& [key, value] : numbers.items()) w[key] = value;
+  summary["warnings"].push_back(std::move(w));
+}
+
+void add_dem_wall_warnings(json& summary) {
+  ensure_warnings(summary);
+  const double inertial = summary.value("inertial_number", 0.0);
+  const json seed = summary.contains("case")
+                        ? summary["case"]["scene"].value("seed", json())
+                        : json();
+  if (inertial > kQuasiStaticLimit)
+    add_warning(summary, "not_quasi_static",
+                "the wall's inertial number I = " + g3(inertial) +
+                    " is above the quasi-static limit " +
+                    g3(kQuasiStaticLimit) +
+                    " (Li 2020, eq 5.2): K includes inertia; a slower "
+                    "wall.velocity or a taller backfill lowers I",
+                {{"inertial_number", inertial},
+                 {"limit", kQuasiStaticLimit},
+                 {"seed", seed}});
+  const double size = summary.value("particle_size", 0.0);
+  const double h0 = summary.value("H0", 0.0);
+  if (size > 0 && h0 / size < kMinParticlesOverHeight)
+    add_warning(summary, "small_backfill",
+                "the backfill is " + g3(h0 / size) +
+                    " particles high over the wall, fewer than " +
+                    g3(kMinParticlesOverHeight) +
+                    ": K swings with single force chains; raise "
+                    "wall.height_particles",
+                {{"particles_over_height", h0 / size},
+                 {"minimum", kMinParticlesOverHeight}});
+}
+
+void add_biaxial_warnings(json& summary) {
+  ensure_warnings(summary);
+  // A small-strain test stops long before any critical state, by design.
+  const bool small = summary.value("protocol", "") == "small-strain";
+  if (!small && !summary.value("critical_state_reached", false))
+    add_warning(summary, "critical_state_not_reached",
+                "the biaxial test did not reach a critical state its detector "
+                "certifies (phi and volume steady over the final window): "
+                "phi_crit = " +
+                    g3(summary.value("phi_crit_deg", 0.0)) +
+                    " deg is the last window's, not a critical-state angle; "
+                    "a longer biaxial.axial_strain_limit gets closer",
+                {{"phi_crit_deg", summary.value("phi_crit_deg", 0.0)},
+                 {"crit_window_phi_change_deg",
+                  summary.value("crit_window_phi_change_deg", 0.0)},
+                 {"crit_window_volumetric_change",
+                  summary.value("crit_window_volumetric_change", 0.0)}});
+  const double limit = small ? kQuasiStaticLimitSmallStrain : kQuasiStaticLimit;
+  const double inertial = summary.value("inertial_number_max", 0.0);
+  if (inertial > limit)
+    add_warning(
+        summary, "not_quasi_static",
+        "the biaxial test's largest inertial number I = " + g3(inertial) +
+            " is above the quasi-static limit " + g3(limit) +
+            " (Li 2020, eq 5.2): its stresses include inertia; a "
+            "slower biaxial.platen_velocity lowers I",
+        {{"inertial_number", inertial}, {"limit", limit}});
+}
+
+void add_run_warning_counts(
+    json& summary, const std::vector<std::pair<std::string, json>>& runs) {
+  ensure_warnings(summary);
+  struct Count {
+    int runs = 0;
+    std::string first;
+    json examples = json::array();
+  };
+  std::map<std::string, Count> by_code;
+  for (const auto& [name, warnings] : runs) {
+    if (!warnings.is_array()) continue;
+    std::set<std::string> seen;  // a run counts once per code
+    for (const json& w : warnings) {
+      const std::string code = w.value("code", "");
+      if (!seen.insert(code).second) continue;
+      Count& c = by_code[code];
+      if (c.runs++ == 0) c.first = w.value("message", "");
+      if (c.examples.size() < 5) c.examples.push_back(name);
+    }
+  }
+  for (const auto& [code, c] : by_code)
+    add_warning(summary, code,
+                std::to_string(c.runs) + " of " + std::to_string(runs.size()) +
+                    " runs; the first, " + c.examples[0].get<std::string>() +
+                    ": " + c.first,
+                {{"runs", c.runs}, {"examples", c.examples}});
+}
+
+std::string warning_codes(const json& warnings) {
+  std::string codes;
+  if (!warnings.is_array()) return codes;
+  for (const json& w : warnings)
+    codes += (codes.empty() ? "" : " ") + w.value("code", std::string());
+  return codes;
+}
+
+}  // namespace rampart::compare

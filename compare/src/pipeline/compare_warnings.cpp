@@ -1,0 +1,142 @@
+#include "pipeline/compare_warnings.hpp"
+
+#include <cstdio>
+
+#include "rampart/compare/core/warnings.hpp"
+
+namespace rampart::compare {
+namespace {
+
+using nlohmann::json;
+
+std::string g3(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+void seed_warnings(json& summary, const CompareWarningInputs& in) {
+  for (std::size_t k = 0; k < in.stats.size(); ++k)
+    for (std::size_t i = 0; i < in.stats[k]->inertial_numbers.size(); ++i) {
+      const double inertial = in.stats[k]->inertial_numbers[i];
+      if (!(inertial > kQuasiStaticLimit)) continue;
+      const long long seed = i < in.seeds.size() ? in.seeds[i] : 0;
+      const std::string run =
+          in.configuration_names[k] + "/seed_" + std::to_string(i + 1);
+      add_warning(summary, "not_quasi_static",
+                  run + " (scene.seed " + std::to_string(seed) +
+                      "): the wall's inertial number I = " + g3(inertial) +
+                      " is above the quasi-static limit " +
+                      g3(kQuasiStaticLimit) +
+                      " (Li 2020, eq 5.2): its K includes inertia; a slower "
+                      "wall.velocity lowers I",
+                  {{"run", run},
+                   {"seed", seed},
+                   {"inertial_number", inertial},
+                   {"limit", kQuasiStaticLimit}});
+    }
+  const int seeds = static_cast<int>(in.seeds.size());
+  if (seeds < kMinSeedsForInterval)
+    add_warning(summary, "too_few_seeds",
+                std::to_string(seeds) + " seed" + (seeds == 1 ? "" : "s") +
+                    ", fewer than " + std::to_string(kMinSeedsForInterval) +
+                    ": no 95 % interval is shown, only the spread of the "
+                    "seeds; compare.seeds = 3 or more gives one",
+                {{"seeds", seeds}, {"minimum", kMinSeedsForInterval}});
+}
+
+void interval_warnings(json& summary, const CompareWarningInputs& in) {
+  for (std::size_t k = 0; k < in.stats.size(); ++k) {
+    const DemStats& st = *in.stats[k];
+    for (const auto& [name, m] :
+         std::vector<std::pair<std::string, const MeanInterval*>>{
+             {"K_peak", &st.k_peak},
+             {"K_critical", &st.k_crit},
+             {"K_at_0.5pct", &st.k_half}}) {
+      if (!m->shown() || !(m->half_width > kWideIntervalFraction * m->mean))
+        continue;
+      add_warning(summary, "wide_interval",
+                  in.configuration_names[k] + ": the 95 % interval of " + name +
+                      " is +-" + g3(m->half_width) + " about " + g3(m->mean) +
+                      ", " + g3(100.0 * m->half_width / m->mean) +
+                      " % of the mean (over " +
+                      g3(100.0 * kWideIntervalFraction) +
+                      " %): the seeds disagree; more seeds or a larger "
+                      "backfill narrow it",
+                  {{"configuration", in.configuration_names[k]},
+                   {"quantity", name},
+                   {"mean", m->mean},
+                   {"half_width", m->half_width},
+                   {"fraction", m->half_width / m->mean},
+                   {"limit", kWideIntervalFraction}});
+    }
+  }
+}
+
+void backfill_warning(json& summary, const CompareWarningInputs& in) {
+  const DemStats& own = *in.stats.front();
+  if (!(own.particle_size > 0)) return;
+  const double high = own.H0 / own.particle_size;
+  if (high < kMinParticlesOverHeight)
+    add_warning(summary, "small_backfill",
+                "the backfill is " + g3(high) +
+                    " particles high over the wall, fewer than " +
+                    g3(kMinParticlesOverHeight) +
+                    ": K swings with single force chains along the travel; "
+                    "raise wall.height_particles",
+                {{"particles_over_height", high},
+                 {"minimum", kMinParticlesOverHeight}});
+}
+
+void dlo_warnings(json& summary, const CompareWarningInputs& in) {
+  for (const json& f : in.dlo_failures)
+    add_warning(summary, "dlo_not_converged",
+                "the limit analysis " + f.value("run", std::string()) +
+                    " gave no answer (" + f.value("message", std::string()) +
+                    "): its rows are empty",
+                {{"run", f.value("run", std::string())},
+                 {"exit_code", f.value("exit_code", 3)}});
+}
+
+void design_warnings(json& summary, const CompareWarningInputs& in) {
+  if (!in.design) return;
+  std::string which;
+  json deltas = json::object();
+  for (const auto& [wall, delta] : in.design_delta_deg) {
+    which += (which.empty() ? "" : "; ") + wall + " " + g3(delta) + " deg";
+    deltas[wall] = delta;
+  }
+  add_warning(summary, "design_delta_assumed",
+              "the design check assumes the wall friction from the wall "
+              "type, delta_d = k phi_cv,d (EC7: " +
+                  which +
+                  "); the case states no design wall friction, and the DEM "
+                  "wall has delta_w = " +
+                  g3(in.wall_delta_deg) + " deg and mobilises " +
+                  g3(in.mobilised_delta_deg) + " deg",
+              {{"delta_d_deg", deltas},
+               {"wall_delta_deg", in.wall_delta_deg},
+               {"mobilised_delta_deg", in.mobilised_delta_deg}});
+}
+
+}  // namespace
+
+void add_compare_warnings(json& summary, const CompareWarningInputs& in) {
+  ensure_warnings(summary);
+  if (in.biaxial.is_object()) {
+    json biaxial = in.biaxial;
+    biaxial.erase("warnings");  // computed again: a cached test may predate
+    add_biaxial_warnings(biaxial);
+    for (json w : biaxial["warnings"]) {
+      w["run"] = "biaxial test";
+      summary["warnings"].push_back(std::move(w));
+    }
+  }
+  seed_warnings(summary, in);
+  interval_warnings(summary, in);
+  backfill_warning(summary, in);
+  dlo_warnings(summary, in);
+  design_warnings(summary, in);
+}
+
+}  // namespace rampart::compare

@@ -1,0 +1,40 @@
+// The validity warnings of a comparison (core/warnings.hpp), from what
+// its stages computed. Private to compare/.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "pipeline/dem_seeds.hpp"
+
+namespace rampart::compare {
+
+// What the warnings are computed from.
+struct CompareWarningInputs {
+  // The biaxial test's summary; null when phi came from the case.
+  nlohmann::json biaxial;
+  // Per wall configuration (the case's own first): its folder relative to
+  // the comparison's, its seeds' statistics and the seeds' numbers.
+  std::vector<std::string> configuration_names;
+  std::vector<const DemStats*> stats;
+  std::vector<long long> seeds;  // scene.seed of each seed, in order
+  nlohmann::json dlo_failures;   // the comparison's list
+  // The design check ran (a passive wall): the wall's own friction and
+  // the DEM's mobilised delta at critical state, both deg, and the
+  // design's delta_d of each wall type.
+  bool design = false;
+  double wall_delta_deg = 0, mobilised_delta_deg = 0;
+  std::vector<std::pair<std::string, double>> design_delta_deg;
+};
+
+// Appends every warning that holds to summary["warnings"]:
+// critical_state_not_reached and not_quasi_static of the biaxial test;
+// not_quasi_static of each DEM seed; too_few_seeds; wide_interval of K_peak,
+// K_critical and K at 0.5 % of each configuration; small_backfill;
+// dlo_not_converged for each DLO that failed; design_delta_assumed.
+void add_compare_warnings(nlohmann::json& summary,
+                          const CompareWarningInputs& in);
+
+}  // namespace rampart::compare

@@ -1,0 +1,117 @@
+// Validity warnings and the seed intervals they judge: each warning is
+// raised exactly when its numbers cross the stated limit, and carries them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rampart/compare/core/statistics.hpp"
+#include "rampart/compare/core/warnings.hpp"
+
+namespace {
+
+using namespace rampart::compare;
+using nlohmann::json;
+
+std::vector<std::string> codes(const json& summary) {
+  std::vector<std::string> c;
+  for (const json& w : summary["warnings"]) c.push_back(w["code"]);
+  return c;
+}
+
+}  // namespace
+
+// Fewer than three values: no interval, the spread; the band a figure
+// draws is the spread then.
+TEST(SeedIntervals, TwoSeedsShowTheirSpreadNotAnInterval) {
+  const MeanInterval m = positive_mean_interval({3.4, 5.4});
+  EXPECT_FALSE(m.shown());
+  EXPECT_TRUE(std::isnan(m.low()));
+  EXPECT_DOUBLE_EQ(m.band_low(), 3.4);
+  EXPECT_DOUBLE_EQ(m.band_high(), 5.4);
+  const json j = interval_json(m);
+  EXPECT_TRUE(j["ci95_low"].is_null());
+  EXPECT_TRUE(j.contains("ci95_null_reason"));
+  EXPECT_EQ(j["min"], 3.4);
+  EXPECT_EQ(j["max"], 5.4);
+}
+
+// A positive quantity's interval stops at 0 and says so: values 0.5, 0.6
+// and 6.0 have mean 2.367, sd 3.147 and t_{0.975,2} s / sqrt 3 = 7.82.
+TEST(SeedIntervals, APositiveQuantitysIntervalStopsAtZero) {
+  const MeanInterval m = positive_mean_interval({0.5, 0.6, 6.0});
+  ASSERT_TRUE(m.shown());
+  EXPECT_NEAR(m.half_width, 4.302652729749464 * m.sd / std::sqrt(3.0), 1e-9);
+  EXPECT_GT(m.half_width, m.mean);
+  EXPECT_EQ(m.low(), 0.0);
+  EXPECT_TRUE(m.low_capped());
+  EXPECT_NEAR(m.high(), m.mean + m.half_width, 1e-12);
+  EXPECT_EQ(interval_json(m)["ci95_low_capped"], true);
+  // A signed quantity (a mobilised delta) keeps its negative end.
+  EXPECT_LT(mean_interval({0.5, 0.6, 6.0}).low(), 0.0);
+}
+
+TEST(Warnings, AWallAboveTheQuasiStaticLimitWarnsWithItsSeedAndValue) {
+  json s = {{"inertial_number", 1.02e-3},
+            {"H0", 20.0},
+            {"particle_size", 1.0},
+            {"case", {{"scene", {{"seed", 7}}}}}};
+  add_dem_wall_warnings(s);
+  ASSERT_EQ(codes(s), std::vector<std::string>{"not_quasi_static"});
+  EXPECT_EQ(s["warnings"][0]["inertial_number"], 1.02e-3);
+  EXPECT_EQ(s["warnings"][0]["seed"], 7);
+  EXPECT_NE(s["warnings"][0]["message"].get<std::string>().find("0.00102"),
+            std::string::npos);
+  json quiet = {
+      {"inertial_number", 0.99e-3}, {"H0", 12.0}, {"particle_size", 1.0}};
+  add_dem_wall_warnings(quiet);
+  EXPECT_EQ(quiet["warnings"], json::array());
+}
+
+TEST(Warnings, ABackfillUnderTwelveParticlesHighWarns) {
+  json s = {{"inertial_number", 1e-5}, {"H0", 8.4}, {"particle_size", 1.05}};
+  add_dem_wall_warnings(s);
+  ASSERT_EQ(codes(s), std::vector<std::string>{"small_backfill"});
+  EXPECT_NEAR(s["warnings"][0]["particles_over_height"].get<double>(), 8.0,
+              1e-12);
+  EXPECT_EQ(s["warnings"][0]["minimum"], 12.0);
+}
+
+// The strength protocol warns when the detector did not certify critical
+// state; the small-strain protocol never reaches one and is held to the
+// tighter quasi-static limit 1e-4.
+TEST(Warnings, BiaxialWarningsFollowTheProtocol) {
+  json strength = {{"protocol", "strength"},
+                   {"critical_state_reached", false},
+                   {"phi_crit_deg", 19.8},
+                   {"inertial_number_max", 5e-4}};
+  add_biaxial_warnings(strength);
+  EXPECT_EQ(codes(strength),
+            std::vector<std::string>{"critical_state_not_reached"});
+  EXPECT_EQ(strength["warnings"][0]["phi_crit_deg"], 19.8);
+  json certified = {{"protocol", "strength"},
+                    {"critical_state_reached", true},
+                    {"inertial_number_max", 5e-4}};
+  add_biaxial_warnings(certified);
+  EXPECT_EQ(certified["warnings"], json::array());
+  json small = {{"protocol", "small-strain"},
+                {"critical_state_reached", false},
+                {"inertial_number_max", 5e-4}};
+  add_biaxial_warnings(small);
+  ASSERT_EQ(codes(small), std::vector<std::string>{"not_quasi_static"});
+  EXPECT_EQ(small["warnings"][0]["limit"], 1e-4);
+}
+
+// A study counts its runs' warnings by code, a run once per code.
+TEST(Warnings, AStudyCountsItsRunsWarningsByCode) {
+  const json slow =
+      json::array({{{"code", "not_quasi_static"}, {"message", "I = 0.002"}},
+                   {{"code", "not_quasi_static"}, {"message", "again"}}});
+  json s = json::object();
+  add_run_warning_counts(s, {{"a", slow}, {"b", json::array()}, {"c", slow}});
+  ASSERT_EQ(codes(s), std::vector<std::string>{"not_quasi_static"});
+  EXPECT_EQ(s["warnings"][0]["runs"], 2);
+  EXPECT_EQ(s["warnings"][0]["examples"], json({"a", "c"}));
+  EXPECT_NE(s["warnings"][0]["message"].get<std::string>().find("2 of 3"),
+            std::string::npos);
+  EXPECT_EQ(warning_codes(slow), "not_quasi_static not_quasi_static");
+}
