@@ -80,6 +80,7 @@ add_library(rampart_cli STATIC
   src/cli/run_command.cpp
   src/cli/pack_command.cpp
   src/cli/compare_command.cpp
+  src/cli/supervisor.cpp
   src/cli/sweep_command.cpp
   src/cli/tradeoff_command.cpp
   src/cli/dem_wall_command.cpp

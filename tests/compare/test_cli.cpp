@@ -97,7 +97,7 @@ TEST(Cli, PackRejectsInvalidValuesNamingTheOption) {
 TEST(Cli, RunDispatchesPackCasesWithOverrides) {
   const fs::path d = fresh_dir("run");
   const CliRun r = rampart(
-      "run " + std::string(RAMPART_SOURCE_DIR) + "/cases/demo.toml --out " +
+      "run " + std::string(RAMPART_SOURCE_DIR) + "/cases/packing_backfill.toml --out " +
       d.string() + " --set packing.count=50 --set packing.seeds=uniform");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(read_json(d / "summary.json")["cells"], 50);
@@ -128,7 +128,7 @@ TEST(Cli, RunRejectsBadCasesWithExitTwo) {
   }
   const CliRun unknown = rampart(
       "run " + std::string(RAMPART_SOURCE_DIR) +
-      "/cases/demo.toml --set scene.kind=walls --out " + (dir / "w").string());
+      "/cases/packing_backfill.toml --set scene.kind=walls --out " + (dir / "w").string());
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("scene.kind"), std::string::npos);
 }
@@ -598,6 +598,17 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   EXPECT_EQ(id_problems(report), "");
   fs::create_directories(d / "figure_check");
   EXPECT_EQ(inline_figures_misdrawn(report, d / "figure_check"), 0);
+
+  // The same command again takes every finished sub-run as it is (the
+  // biaxial test, both seeds, the four DLO runs) and gives the same K.
+  const CliRun same = rampart(quick + " --seeds 2 --out " + d.string());
+  ASSERT_EQ(same.code, 0) << same.out;
+  const auto s_same = read_json(d / "summary.json");
+  EXPECT_EQ(s_same["reused"]["dem_runs"], 2);
+  EXPECT_EQ(s_same["reused"]["dlo_runs"], 4);
+  EXPECT_TRUE(s_same["strength"]["reused"].get<bool>());
+  EXPECT_EQ(s_same["dem"]["K_peak"], s["dem"]["K_peak"]);
+  EXPECT_EQ(s_same["comparison"], s["comparison"]);
 
   // A second run finds the biaxial test in its cache; it adds a rough
   // wall in both conditions to the K - tan(delta) series.

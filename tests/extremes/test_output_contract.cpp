@@ -20,6 +20,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "../compare/cli_helpers.hpp"
@@ -171,8 +172,10 @@ TEST(OutputContract, AKillDuringTheFinalWritesLeavesNoMarkerAndNothingStale) {
         if (t.rfind("." + name + ".tmp-", 0) == 0) return true;
       return false;
     });
+    const std::vector<pid_t> writer = children_of(pid);  // the supervised run
     kill(-pid, SIGKILL);
     waitpid(pid, nullptr, 0);
+    wait_for([&] { return std::none_of(writer.begin(), writer.end(), alive); });
     ASSERT_TRUE(paused) << name << ": the run never reached its write";
     EXPECT_FALSE(fs::exists(out / "summary.json")) << name;
     EXPECT_EQ(temporaries(out).size(), 1u) << name;
@@ -193,7 +196,8 @@ TEST(OutputContract, AKillDuringTheFinalWritesLeavesNoMarkerAndNothingStale) {
 // A rerun into a finished folder that fails, by invalid input (exit 2), a
 // failed solve (exit 3) or a full disk (exit 1: files limited to 2 KiB,
 // SIGXFSZ ignored, so the write fails with EFBIG as on a full file system):
-// error.json and no earlier summary.json, and no temporary file.
+// error.json and no earlier summary.json, and no temporary file. (A rerun
+// of another case takes --force: AnotherCasesFolderIsRefusedUnlessForced.)
 TEST(OutputContract, AFailedRerunLeavesNoEarlierSummary) {
   const fs::path d = case_dir("failed_rerun");
   const std::string base = (d / "base.toml").string();
@@ -210,8 +214,9 @@ TEST(OutputContract, AFailedRerunLeavesNoEarlierSummary) {
            {full, "", 1}}) {
     ASSERT_EQ(rampart("run " + base + " --out " + out.string()).code, 0);
     ASSERT_TRUE(fs::exists(out / "summary.json"));
-    const CliRun run = run_command(
-        r.shell, "run " + base + " " + r.set + " --out " + out.string());
+    const CliRun run =
+        run_command(r.shell, "run " + base + " " + r.set + " --force --out " +
+                                 out.string());
     EXPECT_EQ(run.code, r.code) << r.shell << r.set << "\n" << run.out;
     EXPECT_TRUE(fs::exists(out / "error.json")) << r.set;
     EXPECT_FALSE(fs::exists(out / "summary.json")) << r.set;
@@ -236,20 +241,26 @@ TEST(OutputContract, ASweepsWorkerDiesWithItsParentAndTheResumeMatches) {
   const pid_t parent = start_rampart(
       {"sweep", study, "--jobs", "1", "--out", out.string()}, "summary.json");
   ASSERT_GT(parent, 0);
-  std::vector<pid_t> workers;
+  // The process started is the supervisor (docs/user-guide.md, "The
+  // output folder"); its child is the sweep, whose child is the worker.
+  std::vector<pid_t> sweep, workers;
   const bool paused = wait_for([&] {
     if (!fs::exists(out / "runs")) return false;
-    workers = children_of(parent);
+    sweep = children_of(parent);
+    if (sweep.size() != 1) return false;
+    workers = children_of(sweep[0]);
     return !workers.empty() && !temporaries(out / "runs").empty();
   });
   kill(parent, SIGKILL);  // the parent only, as a scheduler might
   waitpid(parent, nullptr, 0);
   ASSERT_TRUE(paused) << "the worker never reached its summary";
   ASSERT_EQ(workers.size(), 1u);
-  const bool died =
-      wait_for([&] { return !alive(workers[0]); }, std::chrono::seconds(10));
-  if (!died) kill(workers[0], SIGKILL);
-  EXPECT_TRUE(died) << "worker " << workers[0] << " outlived its parent";
+  for (pid_t p : {sweep[0], workers[0]}) {
+    const bool died =
+        wait_for([&] { return !alive(p); }, std::chrono::seconds(10));
+    if (!died) kill(p, SIGKILL);
+    EXPECT_TRUE(died) << "process " << p << " outlived its parent";
+  }
   EXPECT_TRUE(run_records(out).empty());
 
   const CliRun resumed =
@@ -301,4 +312,77 @@ TEST(OutputContract, AResumedSweepLeavesAFolderALiveWorkerOwnsAlone) {
   EXPECT_EQ(read_text(out / "study.csv"), whole);
   EXPECT_EQ(run_records(out).size(), 8u);
   fs::remove_all(d);  // kept when a fatal assertion ends the test early
+}
+
+// A run into a folder that holds another case's run is refused (exit 2,
+// key "out") and leaves that folder exactly as it was, error.json
+// included (none); the same case runs again; --force writes over it.
+TEST(OutputContract, AnotherCasesFolderIsRefusedUnlessForced) {
+  const fs::path d = case_dir("claim");
+  const std::string base = (d / "base.toml").string();
+  const fs::path out = d / "out";
+  ASSERT_EQ(rampart("run " + base + " --out " + out.string()).code, 0);
+  const std::set<std::string> before = listing(out);
+  const std::string summary = read_text(out / "summary.json");
+  for (const std::string& cmd :
+       {"run " + base + " --set dlo.phi=35 --out " + out.string(),
+        "run " + base + " --set dlo.phi=35 --dry-run --out " + out.string(),
+        "dlo wall --phi 35 --delta 0 --height 20 --condition B --mode "
+        "passive --nodes 100 --out " +
+            out.string()}) {
+    const CliRun other = rampart(cmd);
+    EXPECT_EQ(other.code, 2) << cmd << "\n" << other.out;
+    EXPECT_NE(other.out.find("holds the run of another case"),
+              std::string::npos)
+        << other.out;
+    EXPECT_EQ(listing(out), before) << cmd;
+    EXPECT_EQ(read_text(out / "summary.json"), summary) << cmd;
+  }
+  EXPECT_NE(rampart("run " + base + " --set dlo.phi=35 --out " + out.string())
+                .out.find("phi = 35.0 (was: phi = 30.0)"),
+            std::string::npos);
+  EXPECT_EQ(rampart("run " + base + " --out " + out.string()).code, 0);
+  const CliRun forced = rampart(
+      "run " + base + " --set dlo.phi=35 --force --out " + out.string());
+  ASSERT_EQ(forced.code, 0) << forced.out;
+  EXPECT_EQ(read_json(out / "summary.json")["phi"], 35.0);
+  fs::remove_all(d);
+}
+
+// SIGTERM to the run's process (as a scheduler sends at a time limit),
+// here while a sweep writes its table after all eight runs: exit 143 and
+// error.json with status "interrupted", the signal and the eight runs
+// that had finished; no summary.json. SIGINT to its process group (Ctrl-C
+// in a terminal) is 130 with the same record.
+TEST(OutputContract, AnInterruptedRunSaysSoAndWhatHadFinished) {
+  const fs::path d = case_dir("interrupted");
+  const std::string study = (d / "study.toml").string();
+  for (const auto& [sig, group, code] :
+       {std::tuple{SIGTERM, false, 143}, std::tuple{SIGINT, true, 130}}) {
+    const fs::path out = d / ("out_" + std::to_string(sig));
+    const pid_t pid = start_rampart(
+        {"sweep", study, "--jobs", "2", "--out", out.string()}, "study.csv");
+    ASSERT_GT(pid, 0);
+    const bool paused = wait_for([&] {
+      for (const std::string& t : temporaries(out))
+        if (t.rfind(".study.csv.tmp-", 0) == 0) return true;
+      return false;
+    });
+    kill(group ? -pid : pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(paused) << "the sweep never reached its table";
+    ASSERT_TRUE(WIFEXITED(status)) << status;
+    EXPECT_EQ(WEXITSTATUS(status), code);
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    const auto e = read_json(out / "error.json");
+    EXPECT_EQ(e["status"], "interrupted");
+    EXPECT_EQ(e["exit_code"], code);
+    EXPECT_EQ(e["signal"], sig == SIGTERM ? "SIGTERM" : "SIGINT");
+    EXPECT_EQ(e["finished_count"], 8);
+    ASSERT_EQ(e["finished"].size(), 8u);
+    for (const auto& f : e["finished"])
+      EXPECT_TRUE(fs::exists(out / f.get<std::string>() / "summary.json"));
+  }
+  fs::remove_all(d);
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/supervisor.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/output.hpp"
 
@@ -70,12 +71,18 @@ int Cli::run() const {
   const Command* c = chosen();
   if (c == nullptr)
     return static_cast<int>(rampart::compare::ExitCode::kFailure);
-  try {
-    c->run();
-    return 0;
-  } catch (const std::exception& e) {
-    return report_failure(e, c->out_dir());
-  }
+  const std::optional<std::filesystem::path> out = c->out_dir();
+  const auto body = [c, &out] {
+    try {
+      c->run();
+      return 0;
+    } catch (const std::exception& e) {
+      return report_failure(e, out);
+    }
+  };
+  if (out && (!c->supervised || c->supervised()))
+    return run_supervised(*out, body);
+  return body();
 }
 
 int run_cli(int argc, char** argv) {

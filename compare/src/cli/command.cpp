@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
 
 #include "rampart/compare/case/default_case.hpp"
 #include "rampart/compare/core/output.hpp"
@@ -39,6 +42,62 @@ CLI::Option* add_strict_flag(CLI::App* app, bool* strict) {
                        "(every output is written all the same)");
 }
 
+CLI::Option* add_force_flag(CLI::App* app, bool* force) {
+  return app->add_flag("--force", *force,
+                       "write into an output folder that holds another "
+                       "case's run (its files are replaced as this run "
+                       "writes its own)");
+}
+
+namespace {
+
+// The first line where two resolved cases differ, as "[table] LINE (was:
+// OLD)", each line without its comment.
+std::string first_difference(const std::string& now, const std::string& was) {
+  std::istringstream a(now), b(was);
+  std::string x, y, table;
+  const auto bare = [](const std::string& line) {
+    const auto hash = line.find("  #");
+    return hash == std::string::npos ? line : line.substr(0, hash);
+  };
+  while (true) {
+    const bool more_a = static_cast<bool>(std::getline(a, x));
+    const bool more_b = static_cast<bool>(std::getline(b, y));
+    if (!more_a && !more_b) return {};
+    if (!more_a) x = "(nothing)";
+    if (!more_b) y = "(nothing)";
+    if (bare(x) != bare(y)) return table + bare(x) + " (was: " + bare(y) + ")";
+    if (!x.empty() && x[0] == '[') table = bare(x) + " ";
+  }
+}
+
+}  // namespace
+
+void claim_out_dir(const fs::path& out, const rc::Case& c, bool force) {
+  if (force) return;
+  const fs::path resolved = out / "case.resolved.toml";
+  std::error_code ec;
+  const std::string rule = "; give another --out, or --force to write over it";
+  if (fs::exists(resolved, ec)) {
+    std::ifstream in(resolved, std::ios::binary);
+    const std::string was{std::istreambuf_iterator<char>(in), {}};
+    const std::string now = c.to_toml();
+    if (was != now)
+      throw rc::InputError("--out " + out.string() +
+                               " holds the run of another case: its "
+                               "case.resolved.toml differs first at " +
+                               first_difference(now, was) + rule,
+                           "out");
+    return;
+  }
+  if (fs::exists(out / "summary.json", ec))
+    throw rc::InputError("--out " + out.string() +
+                             " holds a study's or another command's "
+                             "summary.json and no case.resolved.toml" +
+                             rule,
+                         "out");
+}
+
 CLI::Option* add_dry_run_flag(CLI::App* app, bool* dry_run) {
   return app->add_flag(
       "--dry-run", *dry_run,
@@ -54,6 +113,7 @@ void add_case_file_options(CLI::App* app, CaseFileArgs* args) {
   add_json_flag(app, &args->json);
   add_strict_flag(app, &args->strict);
   add_dry_run_flag(app, &args->dry_run);
+  add_force_flag(app, &args->force);
 }
 
 rc::Case load_case_or_default(const std::string& path,
@@ -145,9 +205,12 @@ int report_failure(const std::exception& e,
   std::cerr << "rampart: "
             << (code == rc::ExitCode::kInvalidInput ? "invalid input: " : "")
             << e.what() << "\n";
+  // Under --strict the run finished and its summary stands; a refused
+  // --out is not this run's folder to write in: no error.json either way.
+  const auto* input = dynamic_cast<const rc::InputError*>(&e);
+  if (code == rc::ExitCode::kWarnings || (input && input->key() == "out"))
+    return static_cast<int>(code);
   if (out_dir) {
-    // Under --strict the run finished and its summary stands: no error.json.
-    if (code == rc::ExitCode::kWarnings) return static_cast<int>(code);
     try {
       rc::write_error_file(*out_dir, e);
     } catch (const std::exception&) {

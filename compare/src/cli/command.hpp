@@ -27,6 +27,10 @@ struct Command {
   // The command's body; it throws, and main() maps the exception to the
   // exit code (rampart/compare/core/output.hpp).
   std::function<void()> run;
+  // Whether the run waits in a supervising parent that records an
+  // interruption (cli/supervisor.hpp); empty: whenever there is an output
+  // folder. MPI ranks run unsupervised (mpirun owns their processes).
+  std::function<bool()> supervised;
 };
 
 // A subcommand grouping others ("dem", "dlo", "bench"): one of them must
@@ -46,17 +50,29 @@ CLI::Option* add_json_flag(CLI::App* app, bool* json);
 // outputs written all the same), for scripted pipelines.
 CLI::Option* add_strict_flag(CLI::App* app, bool* strict);
 
+// --force: write into a folder that holds another case's run (below).
+CLI::Option* add_force_flag(CLI::App* app, bool* force);
+
+// A folder holding another case's outputs (its case.resolved.toml is not
+// the resolved `c`, or it holds a study's summary.json and no case) is
+// refused, exit 2 under the key "out", unless `force`: one folder, one
+// case, so that no run's outputs are overwritten or mixed with another's by
+// a mistyped --out. The same case runs again as before (and a comparison
+// takes its finished sub-runs as they are).
+void claim_out_dir(const std::filesystem::path& out, const compare::Case& c,
+                   bool force);
+
 // --dry-run: every check the run would make, the plan, and nothing
 // computed or written (docs/user-guide.md, "Checking a run first").
 CLI::Option* add_dry_run_flag(CLI::App* app, bool* dry_run);
 
 // The options of a scene run from a case file: --case F (required),
-// --set k=v..., --out DIR (required), --json, --strict, --dry-run, in
-// that order.
+// --set k=v..., --out DIR (required), --json, --strict, --dry-run,
+// --force, in that order.
 struct CaseFileArgs {
   std::string case_path, out;
   std::vector<std::string> overrides;
-  bool json = false, dry_run = false, strict = false;
+  bool json = false, dry_run = false, strict = false, force = false;
 };
 void add_case_file_options(CLI::App* app, CaseFileArgs* args);
 

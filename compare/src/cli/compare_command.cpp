@@ -18,7 +18,7 @@ struct CompareArgs {
   std::vector<std::string> overrides;
   CaseOptionValues options;  // --seeds
   int jobs = 0;
-  bool json = false, dry_run = false, strict = false;
+  bool json = false, dry_run = false, strict = false, force = false;
 };
 
 void run_compare(const CompareArgs& a) {
@@ -33,6 +33,9 @@ void run_compare(const CompareArgs& a) {
   o.cache = a.cache;
   // The cache is written too: a given one must be usable as well.
   if (!a.cache.empty()) (void)compare::check_out_dir(a.cache, "--cache");
+  compare::Case as_run = c;  // the comparison runs as scene.kind "compare"
+  as_run.set("scene.kind", std::string("compare"));
+  claim_out_dir(dir, as_run, a.force);
   plan_or_run(
       "compare", dir, a.dry_run, a.json,
       [&] { return compare::plan_compare_job(c, dir, o); },
@@ -63,6 +66,7 @@ Command add_compare_command(CLI::App& app) {
   add_json_flag(cmd, &a->json);
   add_strict_flag(cmd, &a->strict);
   add_dry_run_flag(cmd, &a->dry_run);
+  add_force_flag(cmd, &a->force);
   return {cmd, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_compare(*a); }};
 }

@@ -18,6 +18,7 @@ Command add_dem_wall_command(CLI::App& dem) {
             compare::Case c =
                 compare::load_case_file(a->case_path, a->overrides);
             c.set("scene.kind", std::string("wall"));
+            claim_out_dir(a->out, c, a->force);
             plan_or_run(
                 "dem wall", a->out, a->dry_run, a->json,
                 [&c] { return compare::plan_dem_wall_job(c); },

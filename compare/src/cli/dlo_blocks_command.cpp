@@ -13,7 +13,7 @@ namespace {
 struct DloBlocksArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false, strict = false;
+  bool json = false, dry_run = false, strict = false, force = false;
 };
 
 void run_dlo_blocks(const DloBlocksArgs& a) {
@@ -22,6 +22,7 @@ void run_dlo_blocks(const DloBlocksArgs& a) {
     c.set("scene.kind", std::string("dlo-blocks"));
     apply_case_options("dlo blocks", a.options, &c);
     c.validate();
+    claim_out_dir(a.out, c, a.force);
     plan_or_run(
         "dlo blocks", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_dlo_blocks_job(c); },
@@ -47,6 +48,7 @@ Command add_dlo_blocks_command(CLI::App& dlo) {
   add_json_flag(blocks, &a->json);
   add_strict_flag(blocks, &a->strict);
   add_dry_run_flag(blocks, &a->dry_run);
+  add_force_flag(blocks, &a->force);
   return {blocks, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_blocks(*a); }};
 }

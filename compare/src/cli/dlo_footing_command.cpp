@@ -13,7 +13,7 @@ namespace {
 struct DloFootingArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false, strict = false;
+  bool json = false, dry_run = false, strict = false, force = false;
 };
 
 void run_dlo_footing(const DloFootingArgs& a) {
@@ -22,6 +22,7 @@ void run_dlo_footing(const DloFootingArgs& a) {
     c.set("scene.kind", std::string("dlo-footing"));
     apply_case_options("dlo footing", a.options, &c);
     c.validate();
+    claim_out_dir(a.out, c, a.force);
     plan_or_run(
         "dlo footing", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_dlo_footing_job(c); },
@@ -45,6 +46,7 @@ Command add_dlo_footing_command(CLI::App& dlo) {
   add_json_flag(footing, &a->json);
   add_strict_flag(footing, &a->strict);
   add_dry_run_flag(footing, &a->dry_run);
+  add_force_flag(footing, &a->force);
   return {footing, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_footing(*a); }};
 }

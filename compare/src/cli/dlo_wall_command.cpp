@@ -13,7 +13,7 @@ namespace {
 struct DloWallArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false, strict = false;
+  bool json = false, dry_run = false, strict = false, force = false;
 };
 
 // The case file's 0 ("from the wall") is no value to type: on the command
@@ -46,6 +46,7 @@ compare::Case dlo_wall_case(const DloWallArgs& a) {
 void run_dlo_wall(const DloWallArgs& a) {
   try {
     const compare::Case c = dlo_wall_case(a);
+    claim_out_dir(a.out, c, a.force);
     plan_or_run(
         "dlo wall", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_dlo_wall_job(c); },
@@ -69,6 +70,7 @@ Command add_dlo_wall_command(CLI::App& dlo) {
   add_json_flag(wall, &a->json);
   add_strict_flag(wall, &a->strict);
   add_dry_run_flag(wall, &a->dry_run);
+  add_force_flag(wall, &a->force);
   return {wall, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_dlo_wall(*a); }};
 }

@@ -13,7 +13,7 @@ namespace {
 struct PackArgs {
   CaseOptionValues options;
   std::string out;
-  bool json = false, dry_run = false, strict = false;
+  bool json = false, dry_run = false, strict = false, force = false;
 };
 
 void run_pack(const PackArgs& a) {
@@ -22,6 +22,7 @@ void run_pack(const PackArgs& a) {
     c.set("scene.kind", std::string("pack"));
     apply_case_options("pack", a.options, &c);
     c.validate();
+    claim_out_dir(a.out, c, a.force);
     plan_or_run(
         "pack", a.out, a.dry_run, a.json,
         [&c] { return compare::plan_pack_job(c); },
@@ -47,6 +48,7 @@ Command add_pack_command(CLI::App& app) {
   add_json_flag(pack, &a->json);
   add_strict_flag(pack, &a->strict);
   add_dry_run_flag(pack, &a->dry_run);
+  add_force_flag(pack, &a->force);
   return {pack, [a] { return error_dir(a->out, a->dry_run); },
           [a] { run_pack(*a); }};
 }

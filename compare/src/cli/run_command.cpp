@@ -17,7 +17,7 @@ struct RunArgs {
   std::string case_path;  // empty: the built-in default comparison
   std::string out;        // empty: out/<case name>
   std::vector<std::string> overrides;
-  bool json = false, dry_run = false, strict = false;
+  bool json = false, dry_run = false, strict = false, force = false;
 };
 
 fs::path out_dir_of(const RunArgs& a) {
@@ -31,15 +31,16 @@ fs::path out_dir_of(const RunArgs& a) {
 void run_case(const RunArgs& a) {
   const fs::path dir = out_dir_of(a);
   const compare::Case c = load_case_or_default(a.case_path, a.overrides);
+  claim_out_dir(dir, c, a.force);
   plan_or_run(
       "run", dir, a.dry_run, a.json,
       [&] { return compare::plan_scene(c, dir); },
       [&] {
         const nlohmann::json s = compare::run_scene(c, dir);
-        report(s, dir, a.json, a.strict);
         if (s.value("scene", "") == "compare")
           std::cerr << "rampart: report: " << (dir / "report.html").string()
                     << "\n";
+        report(s, dir, a.json, a.strict);
       });
 }
 
@@ -57,6 +58,7 @@ Command add_run_command(CLI::App& app) {
   add_json_flag(run, &a->json);
   add_strict_flag(run, &a->strict);
   add_dry_run_flag(run, &a->dry_run);
+  add_force_flag(run, &a->force);
   return {run, [a] { return error_dir(out_dir_of(*a), a->dry_run); },
           [a] { run_case(*a); }};
 }

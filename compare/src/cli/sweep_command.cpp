@@ -173,7 +173,7 @@ Command add_sweep_command(CLI::App& app) {
   add_strict_flag(sweep, &a->strict);
   add_dry_run_flag(sweep, &a->dry_run);
   return {sweep, [a] { return error_dir(a->out, a->dry_run); },
-          [a] { run_sweep(*a); }};
+          [a] { run_sweep(*a); }, [a] { return !a->mpi; }};
 }
 
 }  // namespace rampart::cli

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -119,8 +120,18 @@ pid_t temporary_owner(const std::string& name) {
 }
 
 // A process that may still write (kill(pid, 0) succeeds or is refused by
-// permission); a reused pid only keeps a dead writer's file a while longer.
-bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+// permission) and is not a zombie (dead, waiting for its parent to reap
+// it: a killed run's process whose parent died with it can stay one where
+// nothing reaps orphans); a reused pid only keeps a dead writer's file a
+// while longer.
+bool process_alive(pid_t pid) {
+  if (::kill(pid, 0) != 0 && errno != EPERM) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  const std::string text{std::istreambuf_iterator<char>(stat), {}};
+  const std::size_t close = text.rfind(')');
+  return close == std::string::npos || close + 2 >= text.size() ||
+         text[close + 2] != 'Z';
+}
 
 // Best effort: makes the rename itself durable. Failure only weakens the
 // guarantee after a power loss, never correctness, so it is not reported.

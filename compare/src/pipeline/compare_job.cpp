@@ -104,6 +104,8 @@ struct CompareState {
   // run_seeds
   bool in_situ = false;          // an in-situ Voronoi backfill: blocks run too
   bool strength_cached = false;  // the biaxial run was there before
+  // Sub-runs a re-run of the same case found finished and took as they are.
+  int reused_dem = 0, reused_dlo = 0, reused_blocks = 0;
   std::vector<WallConfig> configs;  // the case's own first
   std::vector<fs::path> block_dirs;
   // strength
@@ -162,15 +164,16 @@ void add_dem_tasks(CompareState& s, Tasks& tasks) {
   s.configs = wall_configurations(s.c, s.dir, s.seeds);
   for (const WallConfig& config : s.configs)
     for (int i = 0; i < s.seeds; ++i) {
-      const std::int64_t seed = seed0 + i;
+      Case w = configuration_case(s.c, config);
+      w.set("scene.kind", std::string("wall"));
+      w.set("scene.seed", seed0 + i);
+      if (holds_finished_run_of(config.seed_dirs[i], w)) {
+        ++s.reused_dem;
+        continue;
+      }
       tasks.add(
           "DEM wall, " + fs::relative(config.seed_dirs[i], s.dir).string(),
-          [w = configuration_case(s.c, config), seed,
-           d = config.seed_dirs[i]]() mutable {
-            w.set("scene.kind", std::string("wall"));
-            w.set("scene.seed", seed);
-            (void)run_dem_wall_job(w, d);
-          });
+          [w, d = config.seed_dirs[i]] { (void)run_dem_wall_job(w, d); });
     }
 }
 
@@ -179,13 +182,15 @@ void add_block_tasks(CompareState& s, Tasks& tasks) {
   for (int i = 0; i < s.seeds; ++i) {
     const std::int64_t seed = seed0 + i;
     s.block_dirs.push_back(s.dir / "blocks" / ("seed_" + std::to_string(seed)));
+    Case b = s.c;
+    b.set("scene.kind", std::string("dlo-blocks"));
+    b.set("scene.seed", seed);
+    if (holds_finished_run_of(s.block_dirs.back(), b)) {
+      ++s.reused_blocks;
+      continue;
+    }
     tasks.add("block analysis, " + s.block_dirs.back().filename().string(),
-              [&c = s.c, seed, d = s.block_dirs.back()] {
-                Case b = c;
-                b.set("scene.kind", std::string("dlo-blocks"));
-                b.set("scene.seed", seed);
-                (void)run_dlo_blocks_job(b, d);
-              });
+              [b, d = s.block_dirs.back()] { (void)run_dlo_blocks_job(b, d); });
   }
 }
 
@@ -287,13 +292,11 @@ void run_dlo(CompareState& s) {
       quarter_rounded(s.own().H0, s.own().particle_size);
   s.dem_summary["dlo_width"] =
       quarter_rounded(s.own().W, s.own().particle_size);
-  std::vector<std::function<void()>> tasks;
+  std::vector<Case> cases;  // per dlo_dirs
   for (const PhiDelta& q : s.pairs) {
     s.dlo_dirs.push_back(s.dir / "dlo" /
                          ("phi_" + q.phi_from + "_delta_" + q.delta_from));
-    tasks.push_back([&s, q, d = s.dlo_dirs.back()] {
-      (void)run_dlo_wall_job(dlo_case_of(s, 0, q.phi, q.delta), d);
-    });
+    cases.push_back(dlo_case_of(s, 0, q.phi, q.delta));
   }
   // The friction series: each further configuration's DLO at phi_crit and
   // its own mobilised delta (the case's own is pairs[0]).
@@ -301,26 +304,38 @@ void run_dlo(CompareState& s) {
     s.dlo_dirs.push_back(s.configs[k].seed_dirs[0].parent_path() /
                          "dlo_phi_crit_delta_mobilised");
     const double delta = std::max(0.0, s.stats[k].delta_mob.mean);
-    tasks.push_back([&s, k, delta, d = s.dlo_dirs.back()] {
-      (void)run_dlo_wall_job(dlo_case_of(s, k, s.phi_crit, delta), d);
-    });
+    cases.push_back(dlo_case_of(s, k, s.phi_crit, delta));
+  }
+  // A run a re-run of the same case finished before is taken as it is.
+  std::vector<std::function<void()>> tasks;
+  std::vector<std::size_t> ran;  // the dlo_dirs index of each task
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    if (holds_finished_run_of(s.dlo_dirs[k], cases[k])) {
+      ++s.reused_dlo;
+      continue;
+    }
+    ran.push_back(k);
+    tasks.push_back(
+        [c = cases[k], d = s.dlo_dirs[k]] { (void)run_dlo_wall_job(c, d); });
   }
   // A DLO that fails (e.g. numerically, at a very high phi) is recorded
   // in its row and the comparison goes on with the other models; invalid
   // input still stops it.
   const auto outcomes = run_in_processes(tasks, s.jobs);
-  for (std::size_t k = 0; k < outcomes.size(); ++k) {
+  s.dlo_failed.assign(cases.size(), false);
+  for (std::size_t t = 0; t < outcomes.size(); ++t) {
+    const std::size_t k = ran[t];
     const std::string run = fs::relative(s.dlo_dirs[k], s.dir).string();
-    if (outcomes[k].exit_code == 2) throw_outcome("DLO " + run, outcomes[k]);
-    if (outcomes[k].exit_code != 0)
+    if (outcomes[t].exit_code == 2) throw_outcome("DLO " + run, outcomes[t]);
+    if (outcomes[t].exit_code != 0) {
       s.dlo_failures.push_back({{"run", run},
-                                {"exit_code", outcomes[k].exit_code},
-                                {"message", outcomes[k].message}});
+                                {"exit_code", outcomes[t].exit_code},
+                                {"message", outcomes[t].message}});
+      s.dlo_failed[k] = true;
+    }
   }
-  for (std::size_t k = 0; k < outcomes.size(); ++k)
-    s.dlo_failed.push_back(outcomes[k].exit_code != 0);
-  for (std::size_t k = 0; k < outcomes.size(); ++k)
-    s.dlo_K.push_back(outcomes[k].exit_code == 0
+  for (std::size_t k = 0; k < cases.size(); ++k)
+    s.dlo_K.push_back(!s.dlo_failed[k]
                           ? required_json(s.dlo_dirs[k] / "summary.json")
                                 .at("K")
                                 .get<double>()
@@ -523,6 +538,10 @@ json summary_json(const CompareState& s, const SnapshotMaps& maps) {
           {"comparison", s.rows},
           {"design_check", s.design},
           {"dlo_failures", s.dlo_failures},
+          {"reused",
+           {{"dem_runs", s.reused_dem},
+            {"dlo_runs", s.reused_dlo},
+            {"block_runs", s.reused_blocks}}},
           {"friction_series", friction_series_json(s.friction_points)},
           {"figures",
            {"K_vs_dH.png", "K_vs_dH.pdf", "K_vs_dH.svg", "K_vs_tan_delta.png",

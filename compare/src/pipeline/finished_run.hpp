@@ -3,10 +3,13 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "rampart/compare/case/case_file.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 
@@ -28,6 +31,19 @@ inline nlohmann::json required_json(const std::filesystem::path& p) {
                                        const TaskOutcome& o) {
   throw Error(static_cast<ExitCode>(o.exit_code == 0 ? 1 : o.exit_code),
               what + ": " + o.message);
+}
+
+// Whether `dir` holds a finished run (its summary.json, written last) of
+// exactly case `c` (its case.resolved.toml, rampart's version included, is
+// c's): a re-run of the same comparison takes it as it is instead of
+// running it again.
+inline bool holds_finished_run_of(const std::filesystem::path& dir,
+                                  const Case& c) {
+  if (!read_json_file(dir / "summary.json")) return false;
+  std::ifstream in(dir / "case.resolved.toml", std::ios::binary);
+  if (!in) return false;
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  return text == c.to_toml();
 }
 
 }  // namespace rampart::compare
