@@ -96,9 +96,10 @@ TEST(Cli, PackRejectsInvalidValuesNamingTheOption) {
 
 TEST(Cli, RunDispatchesPackCasesWithOverrides) {
   const fs::path d = fresh_dir("run");
-  const CliRun r = rampart(
-      "run " + std::string(RAMPART_SOURCE_DIR) + "/cases/packing_backfill.toml --out " +
-      d.string() + " --set packing.count=50 --set packing.seeds=uniform");
+  const CliRun r =
+      rampart("run " + std::string(RAMPART_SOURCE_DIR) +
+              "/cases/packing_backfill.toml --out " + d.string() +
+              " --set packing.count=50 --set packing.seeds=uniform");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(read_json(d / "summary.json")["cells"], 50);
   std::ifstream in(d / "case.resolved.toml");
@@ -126,9 +127,10 @@ TEST(Cli, RunRejectsBadCasesWithExitTwo) {
     EXPECT_NE(r.out.find(key), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(out / "summary.json"));
   }
-  const CliRun unknown = rampart(
-      "run " + std::string(RAMPART_SOURCE_DIR) +
-      "/cases/packing_backfill.toml --set scene.kind=walls --out " + (dir / "w").string());
+  const CliRun unknown =
+      rampart("run " + std::string(RAMPART_SOURCE_DIR) +
+              "/cases/packing_backfill.toml --set scene.kind=walls --out " +
+              (dir / "w").string());
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.out.find("scene.kind"), std::string::npos);
 }
