@@ -46,6 +46,7 @@ add_library(rampart_compare STATIC
   src/jobs/scene_groups.cpp
   src/jobs/strength_source.cpp
   src/jobs/voronoi_backfill.cpp
+  src/pipeline/compare_design.cpp
   src/pipeline/compare_figures.cpp
   src/pipeline/compare_warnings.cpp
   src/pipeline/compare_job.cpp

@@ -553,7 +553,8 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
     EXPECT_FALSE(w["message"].get<std::string>().empty());
   }
   for (const char* code : {"too_few_seeds", "critical_state_not_reached",
-                           "small_backfill", "design_delta_assumed"})
+                           "small_backfill", "design_delta_assumed",
+                           "design_geometry_assumed"})
     EXPECT_TRUE(codes.count(code)) << code << " in " << s["warnings"].dump();
   for (const auto& w : s["warnings"])
     if (w["code"] == "too_few_seeds") EXPECT_EQ(w["seeds"], 2);
@@ -572,7 +573,25 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
                 row["method"] == "dlo" ? 5e-3 : 1e-6)
         << row["method"];
   }
-  EXPECT_EQ(s["design_check"].size(), 2u);
+  // Two EC7 wall kinds (delta_d assumed from them), each with the four
+  // combinations; the forces for the DEM's height and 18 kN/m3, assumed.
+  ASSERT_EQ(s["design_check"].size(), 2u);
+  for (const auto& wall : s["design_check"]) {
+    ASSERT_EQ(wall["combinations"].size(), 4u);
+    EXPECT_EQ(wall["assumed"],
+              nlohmann::json({"delta", "height", "unit_weight"}));
+    EXPECT_DOUBLE_EQ(wall["height_m"].get<double>(),
+                     s["dem"]["H0"].get<double>());
+    for (const auto& c : wall["combinations"]) {
+      const double H = wall["height_m"].get<double>();
+      EXPECT_NEAR(c["P_d_kN_per_m"]["rankine"].get<double>(),
+                  c["K_p_d"]["rankine"].get<double>() * 9.0 * H * H /
+                      c["gamma_Re"].get<double>(),
+                  1e-9 * H * H);
+      EXPECT_NEAR(c["lever_arm_m"].get<double>(), H / 3.0, 1e-12);
+      EXPECT_FALSE(c.contains("utilisation"));  // no design action given
+    }
+  }
   EXPECT_GT(inked_pixels(d / "K_vs_dH.png"), 1000);
   EXPECT_GT(inked_pixels(d / "mechanism_overlay.png"), 10000);
   // A passive wedge's base rises from the toe at a finite angle (Rankine:

@@ -199,6 +199,12 @@ std::vector<FieldSpec> build_schema() {
     integer("compare.seeds", 1, in(1, 1000), "-; independent DEM backfills (seeds x friction-series configurations at most 10000)"),
     reals("compare.wall_frictions", {}, in(0, 1), "-; further tan(delta_w) of the K - tan(delta) series (DEM seeds and DLO at phi_crit each); wall.friction is always in it"),
     text("compare.conditions", "wall", one_of({"wall", "both"}), "wall: the series in wall.condition only; both: in conditions A and B"),
+    text("design.delta_from", "assumed", one_of({"assumed", "wall-type", "wall", "mobilised"}), "the design wall friction: wall-type: delta_d = k phi_cv,d for precast (k = 2/3) and cast-in-situ (k = 1) walls (EN 1997-1, 9.5.1); wall: delta_k = atan(wall.friction), factored like phi; mobilised: the DEM's mobilised delta at critical state, factored; assumed: as wall-type, with a warning that the case did not say"),
+    real("design.height", 0.0, in(0, 1000), "m; passive soil depth at the wall in the design forces; 0: the DEM's H0 (with a warning)"),
+    real("design.unit_weight", 0.0, in(0, 100), "kN/m3; soil unit weight in the design forces; 0: 18 (with a warning)"),
+    real("design.surcharge", 0.0, in(0, 1e5), "kPa; permanent surcharge on the passive surface (favourable, factor 1.0)"),
+    real("design.action", 0.0, in(0, 1e8), "kN/m; characteristic permanent action pushing the wall into the soil; with action_variable, 0: no utilisation"),
+    real("design.action_variable", 0.0, in(0, 1e8), "kN/m; characteristic variable action pushing the wall into the soil"),
 
     real("output.interval", 0.001, range(open(0), closed(1)), "d/H (wall) or axial strain (biaxial) between series rows"),
     reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H (wall) or axial strain (biaxial) of each snapshot, at most 200 entries"),

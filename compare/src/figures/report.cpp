@@ -72,6 +72,7 @@ void append_head(const json& s, std::string* h) {
       "margin:1rem 0}.warnings h2{border:none;color:#b35900}"
       ".warnings code{font-weight:bold;font-size:1em}\n"
       ".ok{border-left:4px solid #2e7d32;padding-left:0.5rem}\n"
+      "tr.gov td{font-weight:bold;background:#fff8e1}\n"
       "pre{background:#f7f7f7;padding:0.5rem;font-size:0.8rem;overflow:auto}\n"
       "@media print{body{max-width:none}details{display:none}}\n"
       "</style></head><body>\n";
@@ -228,47 +229,98 @@ void append_maps(const ReportFigures& figures, std::string* h) {
   }
 }
 
-// The EC7 design check of each wall.
+// One wall kind's design table: a row per combination with its factors,
+// design strengths, K_p,d, design forces, lever arm and utilisation.
+void append_design_wall(const json& d, std::string* h) {
+  const bool action = d.contains("action_kN_per_m");
+  std::string delta_from =
+      d.contains("k")
+          ? "δ_d = k φ_cv,d, k = " + num(d["k"], "%.3g")
+          : "tan δ_d = tan δ_k / γ_φ', δ_k = " + num(d["delta_k"], "%.2f") +
+                "°";
+  *h += "<h3>" + html_escape(d["wall"].get<std::string>()) + "</h3>\n<p>" +
+        delta_from + "; H = " + num(d["height_m"], "%.3g") +
+        " m, γ = " + num(d["unit_weight_kN_per_m3"], "%.3g") +
+        " kN/m³, q = " + num(d["surcharge_kPa"], "%.3g") + " kPa" +
+        (action ? "; G_k = " + num(d["action_kN_per_m"]["permanent"], "%.4g") +
+                      " kN/m, Q_k = " +
+                      num(d["action_kN_per_m"]["variable"], "%.4g") + " kN/m"
+                : std::string("; no design action given")) +
+        ".</p>\n<table><tr><th>combination</th><th>γ_φ'</th><th>γ_G</th>"
+        "<th>γ_Q</th><th>γ_R;e</th><th>φ_d (°)</th><th>δ_d (°)</th>"
+        "<th>K_p,d Rankine</th><th>Coulomb</th><th>Powrie</th>"
+        "<th>Sokolovskii</th><th>DLO</th></tr>";
+  for (const json& c : d["combinations"]) {
+    *h += "<tr><td>" + html_escape(c["combination"].get<std::string>()) +
+          "</td><td>" + num(c["gamma_phi"], "%.2f") + "</td><td>" +
+          num(c["gamma_G"], "%.2f") + "</td><td>" + num(c["gamma_Q"], "%.2f") +
+          "</td><td>" + num(c["gamma_Re"], "%.2f") + "</td><td>" +
+          num(c["phi_d"], "%.2f") + "</td><td>" + num(c["delta_d"], "%.2f") +
+          "</td>";
+    for (const char* m : {"rankine", "coulomb", "powrie", "sokolovskii", "dlo"})
+      *h += "<td>" + num(c["K_p_d"][m]) + "</td>";
+    *h += "</tr>";
+  }
+  *h +=
+      "</table>\n<table><tr><th>combination</th><th>R_d Sokolovskii "
+      "(kN/m)</th><th>R_d DLO (kN/m)</th><th>lever arm above the toe "
+      "(m)</th>";
+  if (action)
+    *h +=
+        "<th>E_d (kN/m)</th><th>utilisation Sokolovskii (%)</th>"
+        "<th>utilisation DLO (%)</th>";
+  *h += "</tr>";
+  const auto percent = [](const json& u) {
+    return u.is_number() ? num(json(100.0 * u.get<double>()), "%.1f")
+                         : std::string("–");
+  };
+  for (const json& c : d["combinations"]) {
+    const bool gov = c["combination"] == d["governing"];
+    *h += std::string("<tr") + (gov ? " class=\"gov\"" : "") + "><td>" +
+          html_escape(c["combination"].get<std::string>()) +
+          (gov ? " (governs)" : "") + "</td><td>" +
+          num(c["P_d_kN_per_m"]["sokolovskii"], "%.1f") + "</td><td>" +
+          num(c["P_d_kN_per_m"]["dlo"], "%.1f") + "</td><td>" +
+          num(c["lever_arm_m"], "%.3g") + "</td>";
+    if (action)
+      *h += "<td>" + num(c["E_d_kN_per_m"], "%.1f") + "</td><td>" +
+            percent(c["utilisation"]["sokolovskii"]) + "</td><td>" +
+            percent(c["utilisation"]["dlo"]) + "</td>";
+    *h += "</tr>";
+  }
+  *h += "</table>\n<p>Governing: <strong>" +
+        html_escape(d["governing"].get<std::string>()) + "</strong>, by " +
+        html_escape(d["governed_by"].get<std::string>()) +
+        "; design K_p per unit factored action " +
+        num(d["design_K_per_unit_action"]) +
+        ". DEM at d/H = 0.5 % / design = " +
+        num(d["DEM_K_half_percent_over_design"], "%.2f") + ": " +
+        reading(d["DEM_K_half_percent_over_design"].is_number()
+                    ? d["DEM_K_half_percent_over_design"].get<double>()
+                    : NAN) +
+        ". At peak: " + num(d["DEM_K_peak_over_design"], "%.2f") +
+        "; at critical state: " + num(d["DEM_K_critical_over_design"], "%.2f") +
+        " (" + reading(d["DEM_K_critical_over_design"].get<double>()) +
+        "). DLO / slip lines: " + num(d["DLO_over_sokolovskii"], "%.3f") +
+        ".</p>\n";
+}
+
+// The EC7 design check of each wall kind.
 void append_design_check(const json& s, std::string* h) {
-  *h += "<h2>Design check (EN 1997-1, Design Approach 1)</h2>\n";
+  *h += "<h2>Design check (EN 1997-1: DA1, DA2, DA3)</h2>\n";
   if (s["design_check"].empty()) {
     *h += "<p>The design check is made for the passive resistance only.</p>\n";
-  } else {
-    *h +=
-        "<p>φ'_k = φ_peak, δ_d = k φ_cv,d with φ_cv = φ_crit; C1: γ_φ' = 1.0, "
-        "γ_G = 1.35; C2 (M2): γ_φ' = 1.25 on tan φ', γ_G = 1.0. Design K_p "
-        "per unit of factored action = K_p,d / γ_G; the smaller governs "
-        "(slip-line values).</p>\n";
-    for (const json& d : s["design_check"]) {
-      *h += "<h3>" + html_escape(d["wall"].get<std::string>()) +
-            "</h3>\n<table><tr>"
-            "<th>combination</th><th>φ_d</th><th>δ_d</th><th>Rankine</th>"
-            "<th>Coulomb</th><th>Powrie</th><th>Sokolovskii</th><th>DLO</th></"
-            "tr>";
-      for (const json& c : d["combinations"])
-        *h += "<tr><td>" + html_escape(c["combination"].get<std::string>()) +
-              "</td><td>" + num(c["phi_d"], "%.2f") + "</td><td>" +
-              num(c["delta_d"], "%.2f") + "</td><td>" + num(c["rankine"]) +
-              "</td><td>" + num(c["coulomb"]) + "</td><td>" + num(c["powrie"]) +
-              "</td><td>" + num(c["sokolovskii"]) + "</td><td>" +
-              num(c["dlo"]) + "</td></tr>";
-      *h += "</table>\n<p>Governing: <strong>" +
-            html_escape(d["governing"].get<std::string>()) +
-            "</strong>, design K_p per unit action " +
-            num(d["design_K_per_unit_action"]) +
-            ". DEM at d/H = 0.5 % / design = " +
-            num(d["DEM_K_half_percent_over_design"], "%.2f") + ": " +
-            reading(d["DEM_K_half_percent_over_design"].is_number()
-                        ? d["DEM_K_half_percent_over_design"].get<double>()
-                        : NAN) +
-            ". At peak: " + num(d["DEM_K_peak_over_design"], "%.2f") +
-            "; at critical state: " +
-            num(d["DEM_K_critical_over_design"], "%.2f") + " (" +
-            reading(d["DEM_K_critical_over_design"].get<double>()) +
-            "). DLO / slip lines: " + num(d["DLO_over_sokolovskii"], "%.3f") +
-            ".</p>\n";
-    }
+    return;
   }
+  *h +=
+      "<p>φ'_k = φ_peak and φ_cv = φ_crit from the biaxial test, γ_φ' on tan "
+      "φ'. The passive soil is the resistance, R_d = K_p,d (γ H²/2 + q H) / "
+      "γ_R;e, normal to the wall, acting at the lever arm above the toe; the "
+      "action pushing the wall is factored by γ_G (permanent) and γ_Q "
+      "(variable). Utilisation = E_d / R_d against 100 %; the combination "
+      "with the largest governs (without an action: the smallest K_p,d / "
+      "(γ_G γ_R;e)).</p>\n";
+  for (const json& d : s["design_check"]) append_design_wall(d, h);
 }
 
 // Version, seeds, sizes and timing.
@@ -288,6 +340,12 @@ void append_run_facts(const json& s, const json& st, const json& dem,
           std::string(st["reused"].get<bool>() ? "reused from the cache"
                                                : "run now") +
           "</td></tr>";
+  if (s.contains("reused"))
+    *h += "<tr><td>sub-runs taken as a re-run found them</td><td>" +
+          std::to_string(s["reused"].value("dem_runs", 0)) + " DEM, " +
+          std::to_string(s["reused"].value("dlo_runs", 0)) + " DLO, " +
+          std::to_string(s["reused"].value("block_runs", 0)) +
+          " block</td></tr>";
   *h += "</table>\n</body></html>\n";
 }
 

@@ -25,8 +25,8 @@
 //   friction   -> the K - tan(delta) series over the configurations and
 //                 its figures
 //   blocks     -> the block analysis' K over the seeds, as a row
-//   design     -> EC7 DA1 C1/C2 design K_p (passive only) for k = 2/3
-//                 and 1
+//   design     -> EC7 DA1-C1, DA1-C2, DA2, DA3: design K_p, force, lever
+//                 arm and utilisation (passive only; compare_design.hpp)
 //   warnings   -> the validity warnings of every stage's numbers
 //                 (compare_warnings.hpp)
 //   outputs    -> K_vs_dH.{png,pdf,svg}, the particle maps of the first
@@ -45,6 +45,7 @@
 #include <utility>
 #include <vector>
 
+#include "pipeline/compare_design.hpp"
 #include "pipeline/compare_figures.hpp"
 #include "pipeline/compare_warnings.hpp"
 #include "pipeline/dem_seeds.hpp"
@@ -439,47 +440,6 @@ void block_rows(CompareState& s) {
   s.levels.push_back({"blocks", LevelStrength::kRigidBlocks, m.mean});
 }
 
-// The design DLO is NaN exactly when its solve failed (design_check
-// records it in dlo_failures).
-const std::string kDesignDloFailed =
-    "the DLO at the design strengths failed (dlo_failures)";
-
-json design_combination_json(const theory::DesignKp& d) {
-  json j = {{"combination", d.combination}, {"phi_d", d.phi_d},
-            {"delta_d", d.delta_d},         {"gamma_G", d.gamma_G},
-            {"rankine", d.rankine},         {"coulomb", d.coulomb},
-            {"powrie", d.powrie},           {"sokolovskii", d.sokolovskii}};
-  set_result(j, "dlo", d.dlo, std::isnan(d.dlo), kDesignDloFailed);
-  return j;
-}
-
-// The design check of one kind of wall (k = delta_d / phi_d), governed by
-// the characteristics; the DEM's K are compared with its design K.
-json design_for_wall(const CompareState& s, const std::string& label, double k,
-                     const std::function<double(double, double)>& dlo_K) {
-  const auto rows =
-      theory::design_passive_coefficients(s.phi_peak, s.phi_crit, k, dlo_K);
-  json combos = json::array();
-  for (const theory::DesignKp& d : rows)
-    combos.push_back(design_combination_json(d));
-  const theory::DesignKp& gov =
-      rows[theory::governing_combination(rows, "sokolovskii")];
-  const double design_K = gov.sokolovskii / gov.gamma_G;
-  const DemStats& own = s.own();
-  json j = {{"wall", label},
-            {"k", k},
-            {"combinations", combos},
-            {"governing", gov.combination},
-            {"design_K_per_unit_action", design_K},
-            {"DEM_K_peak_over_design", own.k_peak.mean / design_K},
-            {"DEM_K_critical_over_design", own.k_crit.mean / design_K}};
-  set_result(j, "DEM_K_half_percent_over_design", own.k_half.mean / design_K,
-             own.k_half.n == 0, kNoHalfPercent);
-  set_result(j, "DLO_over_sokolovskii", gov.dlo / gov.sokolovskii,
-             std::isnan(gov.dlo), kDesignDloFailed);
-  return j;
-}
-
 // Passive resistance only. The DLO at the design strengths runs here, in
 // this process; a failure is recorded and leaves that K NaN.
 void design_check(CompareState& s) {
@@ -494,10 +454,17 @@ void design_check(CompareState& s) {
     }
     return earth_pressure_coefficient(w, r.block_force);
   };
-  for (const auto& [label, k] : std::vector<std::pair<std::string, double>>{
-           {"precast or sheet pile (k = 2/3)", 2.0 / 3.0},
-           {"cast in situ (k = 1)", 1.0}})
-    s.design.push_back(design_for_wall(s, label, k, dlo_K));
+  DesignInputs in;
+  in.phi_peak = s.phi_peak;
+  in.phi_crit = s.phi_crit;
+  in.wall_delta = deg(std::atan(s.c.get_double("wall.friction")));
+  in.mobilised_delta = s.own().delta_mob.mean;
+  in.dem_height = s.own().H0;
+  in.k_peak = s.own().k_peak;
+  in.k_crit = s.own().k_crit;
+  in.k_half = s.own().k_half;
+  in.dlo_K = dlo_K;
+  s.design = design_check_json(s.c, in);
 }
 
 // Every validity warning of the comparison (compare_warnings.hpp).
@@ -512,15 +479,9 @@ void warnings(CompareState& s) {
   const std::int64_t seed0 = s.c.get_int("scene.seed");
   for (int i = 0; i < s.seeds; ++i) in.seeds.push_back(seed0 + i);
   in.dlo_failures = s.dlo_failures;
-  in.design = !s.design.empty();
+  in.design = s.design;
   in.wall_delta_deg = deg(std::atan(s.c.get_double("wall.friction")));
   in.mobilised_delta_deg = s.own().delta_mob.mean;
-  for (const json& wall : s.design)
-    for (const json& combo : wall["combinations"])
-      in.design_delta_deg.emplace_back(
-          wall["wall"].get<std::string>() + ", " +
-              combo["combination"].get<std::string>(),
-          combo["delta_d"].get<double>());
   json holder = json::object();
   add_compare_warnings(holder, in);
   s.warnings = holder["warnings"];

@@ -1,5 +1,6 @@
 #include "pipeline/compare_warnings.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "rampart/compare/core/warnings.hpp"
@@ -99,24 +100,56 @@ void dlo_warnings(json& summary, const CompareWarningInputs& in) {
 }
 
 void design_warnings(json& summary, const CompareWarningInputs& in) {
-  if (!in.design) return;
-  std::string which;
-  json deltas = json::object();
-  for (const auto& [wall, delta] : in.design_delta_deg) {
-    which += (which.empty() ? "" : "; ") + wall + " " + g3(delta) + " deg";
-    deltas[wall] = delta;
+  if (in.design.empty()) return;
+  const json& assumed = in.design[0]["assumed"];
+  const auto has = [&](const char* what) {
+    return std::find(assumed.begin(), assumed.end(), what) != assumed.end();
+  };
+  if (has("delta")) {
+    std::string which;
+    json deltas = json::object();
+    for (const json& wall : in.design) {
+      std::string per;
+      for (const json& combo : wall["combinations"]) {
+        per += (per.empty() ? "" : ", ") +
+               combo["combination"].get<std::string>() + " " +
+               g3(combo["delta_d"].get<double>());
+        deltas[wall["wall"].get<std::string>()]
+              [combo["combination"].get<std::string>()] = combo["delta_d"];
+      }
+      which += (which.empty() ? "" : "; ") + wall["wall"].get<std::string>() +
+               ": " + per + " deg";
+    }
+    add_warning(summary, "design_delta_assumed",
+                "the design check assumes the wall friction from the wall "
+                "type, delta_d = k phi_cv,d (EN 1997-1; " +
+                    which +
+                    "): the case does not say (design.delta_from); "
+                    "the DEM wall has delta_w = " +
+                    g3(in.wall_delta_deg) + " deg and mobilises " +
+                    g3(in.mobilised_delta_deg) + " deg",
+                {{"delta_d_deg", deltas},
+                 {"wall_delta_deg", in.wall_delta_deg},
+                 {"mobilised_delta_deg", in.mobilised_delta_deg}});
   }
-  add_warning(summary, "design_delta_assumed",
-              "the design check assumes the wall friction from the wall "
-              "type, delta_d = k phi_cv,d (EC7: " +
-                  which +
-                  "); the case states no design wall friction, and the DEM "
-                  "wall has delta_w = " +
-                  g3(in.wall_delta_deg) + " deg and mobilises " +
-                  g3(in.mobilised_delta_deg) + " deg",
-              {{"delta_d_deg", deltas},
-               {"wall_delta_deg", in.wall_delta_deg},
-               {"mobilised_delta_deg", in.mobilised_delta_deg}});
+  if (has("height") || has("unit_weight")) {
+    const json& wall = in.design[0];
+    std::string what;
+    if (has("height"))
+      what = "height H = " + g3(wall["height_m"].get<double>()) +
+             " m (the DEM's H0; design.height)";
+    if (has("unit_weight"))
+      what += std::string(what.empty() ? "" : " and ") + "unit weight " +
+              g3(wall["unit_weight_kN_per_m3"].get<double>()) +
+              " kN/m3 (design.unit_weight)";
+    add_warning(summary, "design_geometry_assumed",
+                "the design forces assume the " + what +
+                    ": the case does not give them, so P_d and the lever arm "
+                    "are for that wall",
+                {{"height_m", wall["height_m"]},
+                 {"unit_weight_kN_per_m3", wall["unit_weight_kN_per_m3"]},
+                 {"assumed", assumed}});
+  }
 }
 
 }  // namespace

@@ -21,19 +21,20 @@ struct CompareWarningInputs {
   std::vector<const DemStats*> stats;
   std::vector<long long> seeds;  // scene.seed of each seed, in order
   nlohmann::json dlo_failures;   // the comparison's list
-  // The design check ran (a passive wall): the wall's own friction and
-  // the DEM's mobilised delta at critical state, both deg, and the
-  // design's delta_d of each wall type.
-  bool design = false;
+  // The design check's walls (compare_design.hpp; empty for an active
+  // wall), the wall's own friction and the DEM's mobilised delta at
+  // critical state, both deg.
+  nlohmann::json design = nlohmann::json::array();
   double wall_delta_deg = 0, mobilised_delta_deg = 0;
-  std::vector<std::pair<std::string, double>> design_delta_deg;
 };
 
 // Appends every warning that holds to summary["warnings"]:
 // critical_state_not_reached and not_quasi_static of the biaxial test;
 // not_quasi_static of each DEM seed; too_few_seeds; wide_interval of K_peak,
 // K_critical and K at 0.5 % of each configuration; small_backfill;
-// dlo_not_converged for each DLO that failed; design_delta_assumed.
+// dlo_not_converged for each DLO that failed; design_delta_assumed and
+// design_geometry_assumed for what the design check took without the case
+// saying.
 void add_compare_warnings(nlohmann::json& summary,
                           const CompareWarningInputs& in);
 
