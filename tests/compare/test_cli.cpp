@@ -552,9 +552,9 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
     codes.insert(w["code"].get<std::string>());
     EXPECT_FALSE(w["message"].get<std::string>().empty());
   }
-  for (const char* code : {"too_few_seeds", "critical_state_not_reached",
-                           "small_backfill", "design_delta_assumed",
-                           "design_geometry_assumed"})
+  for (const char* code :
+       {"too_few_seeds", "critical_state_not_reached", "small_backfill",
+        "design_delta_assumed", "design_geometry_assumed"})
     EXPECT_TRUE(codes.count(code)) << code << " in " << s["warnings"].dump();
   for (const auto& w : s["warnings"])
     if (w["code"] == "too_few_seeds") EXPECT_EQ(w["seeds"], 2);
