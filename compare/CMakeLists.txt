@@ -30,6 +30,7 @@ add_library(rampart_compare STATIC
   src/core/statistics.cpp
   src/core/warnings.cpp
   src/core/worker_pool.cpp
+  src/figures/biaxial_curves.cpp
   src/figures/cairo_render.cpp
   src/figures/field_maps.cpp
   src/figures/inline_svg.cpp

@@ -224,6 +224,12 @@ const std::map<std::string, std::string> kNotOptions = {
     {"compare.seeds", "a count of DEM runs, no module option"},
     {"compare.wall_frictions",
      "each becomes a run's wall.friction (same rule)"},
+    {"design.height", "the design check's arithmetic; no module option"},
+    {"design.unit_weight", "the design check's arithmetic; no module option"},
+    {"design.surcharge", "the design check's arithmetic; no module option"},
+    {"design.action", "the design check's arithmetic; no module option"},
+    {"design.action_variable",
+     "the design check's arithmetic; no module option"},
 };
 
 // The values the rule admits at and near its edges, and far out on an

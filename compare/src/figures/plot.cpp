@@ -229,14 +229,34 @@ void draw_axes(const Plot& p, const Frame& f, cairo_t* cr) {
   text_at(cr, f.left + f.pw / 2, 18, p.title, 0.5, 0.5);
 }
 
-// One series: its error bars, its markers and its line (broken at
-// non-finite points).
+// The shaded area between y_low and y_high over the finite points.
+void draw_band(const PlotSeries& s, const Frame& f, cairo_t* cr) {
+  std::vector<std::size_t> at;
+  for (std::size_t i = 0;
+       i < s.x.size() && i < s.y_low.size() && i < s.y_high.size(); ++i)
+    if (std::isfinite(s.x[i]) && std::isfinite(s.y_low[i]) &&
+        std::isfinite(s.y_high[i]))
+      at.push_back(i);
+  if (at.size() < 2) return;
+  cairo_set_source_rgba(cr, s.colour.r, s.colour.g, s.colour.b, 0.25);
+  cairo_move_to(cr, f.X(s.x[at[0]]), f.Y(s.y_low[at[0]]));
+  for (std::size_t i : at) cairo_line_to(cr, f.X(s.x[i]), f.Y(s.y_low[i]));
+  for (auto i = at.rbegin(); i != at.rend(); ++i)
+    cairo_line_to(cr, f.X(s.x[*i]), f.Y(s.y_high[*i]));
+  cairo_close_path(cr);
+  cairo_fill(cr);
+}
+
+// One series: its error bars (or band), its markers and its line (broken
+// at non-finite points).
 void draw_series(const PlotSeries& s, const Frame& f, cairo_t* cr) {
+  if (s.band) draw_band(s, f, cr);
   set_colour(cr, s.colour);
   cairo_set_line_width(cr, 1.0);
   cairo_set_dash(cr, nullptr, 0, 0);
   for (std::size_t i = 0;
-       i < s.x.size() && i < s.y_low.size() && i < s.y_high.size(); ++i) {
+       !s.band && i < s.x.size() && i < s.y_low.size() && i < s.y_high.size();
+       ++i) {
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y_low[i]) ||
         !std::isfinite(s.y_high[i]))
       continue;
@@ -346,6 +366,11 @@ void draw_legend(const Plot& p, const Frame& f, cairo_t* cr) {
   }
   for (const PlotSeries& s : p.series) {
     if (s.label.empty()) continue;
+    if (s.band) {
+      cairo_set_source_rgba(cr, s.colour.r, s.colour.g, s.colour.b, 0.25);
+      cairo_rectangle(cr, lx, ly - 5, 20, 10);
+      cairo_fill(cr);
+    }
     set_colour(cr, s.colour);
     if (s.line) {
       cairo_set_line_width(cr, s.width);

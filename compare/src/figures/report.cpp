@@ -128,6 +128,13 @@ void append_strength(const json& st, std::string* h) {
       "</td></tr></table>\n";
 }
 
+// The biaxial test's curves, when it ran.
+void append_biaxial_curves(const ReportFigures& figures, std::string* h) {
+  if (figures.biaxial_phi.empty()) return;
+  *h += inline_svg(figures.biaxial_phi, "biax-phi") + "\n" +
+        inline_svg(figures.biaxial_volume, "biax-vol") + "\n";
+}
+
 // K against d/H and the DEM's K values with their intervals.
 void append_dem_k(const json& dem, const ReportFigures& figures,
                   std::string* h) {
@@ -360,6 +367,7 @@ std::string report_html(const json& s, const ReportFigures& figures,
   append_warnings(s, &h);
   append_inputs(resolved_case, &h);
   append_strength(st, &h);
+  append_biaxial_curves(figures, &h);
   append_dem_k(dem, figures, &h);
   append_friction_series(s, figures, &h);
   append_comparison(s, &h);

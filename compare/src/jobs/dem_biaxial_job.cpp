@@ -12,6 +12,7 @@
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/warnings.hpp"
+#include "rampart/compare/figures/biaxial_curves.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 
 namespace rampart::compare {
@@ -171,6 +172,14 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   require_finite_summary(summary);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");
+  // The strength protocol's curves (a small-strain test measures a
+  // stiffness, not a strength).
+  if (summary["protocol"] == "strength") {
+    const auto curves = biaxial_curve_plots(
+        dir / "series.csv", r.summary.phi_peak_deg, r.summary.phi_crit_deg,
+        r.summary.axial_strain_at_peak, r.summary.critical_state);
+    if (curves) write_biaxial_curve_plots(*curves, dir);
+  }
   write_json_atomic(dir / "summary.json", summary);
   return summary;
 }

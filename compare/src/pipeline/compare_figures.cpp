@@ -1,5 +1,6 @@
 #include "pipeline/compare_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
+#include "rampart/compare/core/statistics.hpp"
 #include "rampart/compare/figures/field_maps.hpp"
 #include "rampart/compare/figures/particle_map.hpp"
 #include "rampart/compare/figures/report.hpp"
@@ -165,6 +167,45 @@ std::string read_text(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// K of one seed at d/H = x, linear between its rows; NaN outside them.
+double k_at(const DemCurve& c, double x) {
+  const auto& d = c.d_over_h;
+  if (d.empty() || x < d.front() || x > d.back()) return NAN;
+  const auto hi = std::lower_bound(d.begin(), d.end(), x);
+  const std::size_t j = static_cast<std::size_t>(hi - d.begin());
+  if (j == 0 || *hi == x) return c.k[j];
+  const double t = (x - d[j - 1]) / (d[j] - d[j - 1]);
+  return c.k[j - 1] + t * (c.k[j] - c.k[j - 1]);
+}
+
+// The seeds' mean K against d/H with its band (statistics.hpp: the 95 %
+// interval from three seeds, the range below).
+PlotSeries seed_mean_series(const std::vector<DemCurve>& seeds) {
+  PlotSeries m;
+  m.label = "DEM, mean of " + std::to_string(seeds.size()) + " seeds (" +
+            (seeds.size() >= kMinValuesForInterval ? "95 % interval"
+                                                   : "their range") +
+            ")";
+  m.colour = {0.1, 0.1, 0.1};
+  m.width = 1.8;
+  m.band = true;
+  double end = HUGE_VAL;
+  for (const DemCurve& c : seeds)
+    end = std::min(end, c.d_over_h.empty() ? -HUGE_VAL : c.d_over_h.back());
+  for (double x : seeds[0].d_over_h) {
+    if (x > end) break;
+    std::vector<double> k;
+    for (const DemCurve& c : seeds) k.push_back(k_at(c, x));
+    const MeanInterval mi = positive_mean_interval(k);
+    if (!std::isfinite(mi.mean)) continue;
+    m.x.push_back(x);
+    m.y.push_back(mi.mean);
+    m.y_low.push_back(mi.band_low());
+    m.y_high.push_back(mi.band_high());
+  }
+  return m;
+}
+
 }  // namespace
 
 Plot k_vs_dh_plot(const std::string& title, const std::vector<DemCurve>& seeds,
@@ -176,13 +217,14 @@ Plot k_vs_dh_plot(const std::string& title, const std::vector<DemCurve>& seeds,
   plot.y_label = "K = 2P / (gamma H^2)";
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     PlotSeries s;
-    s.label = i == 0 ? "DEM (each seed)" : "";
+    s.label = i == 0 ? "DEM, each seed" : "";
     s.x = seeds[i].d_over_h;
     s.y = seeds[i].k;
-    s.colour = {0.25, 0.25, 0.25};
-    s.width = 1.0;
+    s.colour = {0.6, 0.6, 0.6};
+    s.width = 0.8;
     plot.series.push_back(std::move(s));
   }
+  if (seeds.size() >= 2) plot.series.push_back(seed_mean_series(seeds));
   int index = 0;
   for (const SharedLevel& l : shared_levels(levels))
     plot.levels.push_back(legend_level(l, index++));
@@ -233,8 +275,13 @@ void write_compare_report(const json& summary, const Plot& k_vs_dh,
                           const FrictionFigures& friction,
                           const SnapshotMaps& maps,
                           const fs::path& dlo_mechanism_svg,
+                          const std::optional<BiaxialCurvePlots>& biaxial,
                           const fs::path& dir) {
   ReportFigures figures;
+  if (biaxial) {
+    figures.biaxial_phi = plot_svg(biaxial->phi);
+    figures.biaxial_volume = plot_svg(biaxial->volume);
+  }
   figures.k_vs_dh = plot_svg(k_vs_dh);
   figures.k_vs_tan_delta = plot_svg(friction.k_vs_tan_delta);
   figures.delta_vs_delta_w = plot_svg(friction.delta_vs_wall_friction);

@@ -11,6 +11,7 @@
 
 #include "pipeline/dem_seeds.hpp"
 #include "pipeline/friction_series.hpp"
+#include "rampart/compare/figures/biaxial_curves.hpp"
 #include "rampart/compare/figures/plot.hpp"
 
 namespace rampart::compare {
@@ -29,9 +30,13 @@ struct ModelLevel {
   double K = 0;
 };
 
-// K against d/H: each seed's curve, one level per model (models of the
-// same strength that agree to 0.5 % share one, as a smooth wall makes
-// every theory Rankine), the d/H = 0.5 % mark and the mean peak.
+// K against d/H: each seed's curve, with two seeds or more their mean
+// (each seed interpolated linearly onto the first seed's d/H rows, over the
+// range every seed covers) and around it the 95 % interval of the mean
+// from three seeds on, else the seeds' range, as a band; one level per
+// model (models of the same strength that agree to 0.5 % share one, as a
+// smooth wall makes every theory Rankine), the d/H = 0.5 % mark and the
+// mean peak.
 Plot k_vs_dh_plot(const std::string& title, const std::vector<DemCurve>& seeds,
                   const std::vector<ModelLevel>& levels, double dh_peak,
                   double k_peak);
@@ -77,10 +82,12 @@ SnapshotMaps write_snapshot_maps(const SnapshotMapInputs& in,
 // DIR/report.html: the summary with the figures, the overlay (or, without
 // one, the DLO's own mechanism figure `dlo_mechanism_svg`), the field maps
 // and DIR/case.resolved.toml under inputs.
+// With `biaxial`, the biaxial test's curves under the strength.
 void write_compare_report(const nlohmann::json& summary, const Plot& k_vs_dh,
                           const FrictionFigures& friction,
                           const SnapshotMaps& maps,
                           const std::filesystem::path& dlo_mechanism_svg,
+                          const std::optional<BiaxialCurvePlots>& biaxial,
                           const std::filesystem::path& dir);
 
 }  // namespace rampart::compare

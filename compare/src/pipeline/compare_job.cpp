@@ -533,13 +533,24 @@ json write_outputs(const CompareState& s) {
   in.phi_crit_deg = s.phi_crit;
   in.passive = s.passive;
   const SnapshotMaps maps = write_snapshot_maps(in, s.dir);
-  const json summary = summary_json(s, maps);
+  std::optional<BiaxialCurvePlots> biaxial;
+  if (s.from_biaxial)
+    biaxial = biaxial_curve_plots(
+        s.cache / biaxial_content_hash(s.c) / "series.csv", s.phi_peak,
+        s.phi_crit, s.strength.value("axial_strain_at_peak", 0.0),
+        s.strength.value("critical_state_reached", false));
+  if (biaxial) write_biaxial_curve_plots(*biaxial, s.dir);
+  json summary = summary_json(s, maps);
+  if (biaxial)
+    for (const char* f : {"phi_vs_axial_strain", "volumetric_vs_axial_strain"})
+      for (const char* ext : {".png", ".pdf", ".svg"})
+        summary["figures"].push_back(std::string(f) + ext);
   require_finite_summary(summary);
   write_file_atomic(s.dir / "comparison.csv", s.csv);
   write_file_atomic(s.dir / "friction_series.csv",
                     friction_series_csv(s.friction_points));
   write_compare_report(summary, k_vs_dh, s.friction_figures, maps,
-                       s.dlo_dirs[0] / "mechanism.svg", s.dir);
+                       s.dlo_dirs[0] / "mechanism.svg", biaxial, s.dir);
   write_json_atomic(s.dir / "summary.json", summary);
   return summary;
 }

@@ -19,8 +19,10 @@ struct PlotSeries {
   std::string label;  // empty: not in the legend
   std::vector<double> x, y;
   // Optional vertical error bars (e.g. a 95 % confidence interval): the
-  // bar of point i runs from y_low[i] to y_high[i]; empty: none.
+  // bar of point i runs from y_low[i] to y_high[i]; empty: none. With
+  // `band` they are drawn as one shaded area between the two curves.
   std::vector<double> y_low, y_high;
+  bool band = false;
   Colour colour;
   double width = 1.5;  // pt
   bool dashed = false;

@@ -12,6 +12,7 @@ namespace rampart::compare {
 // The figures a report embeds, each an SVG document (an XML prologue is
 // dropped).
 struct ReportFigures {
+  std::string biaxial_phi, biaxial_volume;  // empty: phi from the case
   std::string k_vs_dh;
   std::string k_vs_tan_delta;
   std::string delta_vs_delta_w;
