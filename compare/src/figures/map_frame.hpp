@@ -34,7 +34,20 @@ double percentile95(std::vector<double> v);
 void draw_particle_outlines(cairo_t* cr, const nlohmann::json& snapshot,
                             const Frame& f, double d, double fill_alpha);
 
-// The base line y = 0 and the title under the drawing.
+// The base line y = 0, the title under the drawing and, at the right end
+// of the title line, a length scale: a bar of a round length (1, 2 or 5
+// times a power of ten metres) near a tenth of the drawing's width.
 void draw_base_and_title(cairo_t* cr, const Frame& f, const std::string& title);
+
+// One entry of a map's legend: a line (solid or dashed) or a disc.
+struct MapLegendEntry {
+  std::string label;
+  double r = 0, g = 0, b = 0;
+  enum class Mark { kLine, kDashedLine, kDisc } mark = Mark::kLine;
+};
+
+// The legend in a white box in the top right corner of the drawing.
+void draw_map_legend(cairo_t* cr, const Frame& f,
+                     const std::vector<MapLegendEntry>& entries);
 
 }  // namespace rampart::compare

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "figures/cairo_render.hpp"
@@ -24,6 +26,40 @@ void spin_colour(cairo_t* cr, double s) {
     cairo_set_source_rgb(cr, 1.0, fade, fade);
   else
     cairo_set_source_rgb(cr, fade, fade, 1.0);
+}
+
+// What the map shows, for its legend: the colour scale and each line drawn.
+std::vector<MapLegendEntry> legend_of(const ParticleMapOptions& o) {
+  using Mark = MapLegendEntry::Mark;
+  std::vector<MapLegendEntry> l;
+  const auto fixed = [](double v, const char* format) {
+    char text[48];
+    std::snprintf(text, sizeof text, format, v);
+    return std::string(text);
+  };
+  if (o.colour == ParticleColour::kRotation) {
+    l.push_back({"rotated clockwise", 0.0, 0.0, 1.0, Mark::kDisc});
+    l.push_back({"rotated anticlockwise", 1.0, 0.0, 0.0, Mark::kDisc});
+  } else {
+    l.push_back({"6 or more contacts", 0.0, 0.4, 0.0, Mark::kDisc});
+  }
+  if (o.mechanism.is_object() && o.mechanism.contains("lines"))
+    l.push_back(
+        {"DLO slip lines" +
+             (o.phi_deg > 0 ? fixed(o.phi_deg, " at phi = %.1f") : "") +
+             (std::isfinite(o.mechanism_K) ? fixed(o.mechanism_K, ", K = %.3f")
+                                           : std::string()) +
+             " (width: jump)",
+         0.0, 0.55, 0.0, Mark::kLine});
+  if (o.rankine_angle_deg > 0)
+    l.push_back(
+        {"Rankine rupture line" + fixed(o.rankine_angle_deg, ", %.1f deg"), 0.9,
+         0.5, 0.0, Mark::kDashedLine});
+  if (o.measured_angle_deg > 0)
+    l.push_back(
+        {"measured rupture line" + fixed(o.measured_angle_deg, ", %.1f deg"),
+         0.75, 0.0, 0.75, Mark::kLine});
+  return l;
 }
 
 void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
@@ -153,6 +189,7 @@ void draw(const json& snap, const ParticleMapOptions& o, const Frame& f,
     cairo_set_dash(cr, nullptr, 0, 0);
   }
   draw_base_and_title(cr, f, o.title);
+  draw_map_legend(cr, f, legend_of(o));
 }
 
 }  // namespace

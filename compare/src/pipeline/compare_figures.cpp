@@ -149,10 +149,14 @@ void write_overlay(const json& sn, const json& mechanism,
              !std::isfinite(rupture_angle),
              in.passive ? "no rupture line found in the rotation map"
                         : "measured for a passive wall only");
-  mo.title =
-      "DEM rotation at d/H = " + format_number(sn["d_over_H"].get<double>()) +
-      "; DLO slip lines (green, phi_crit); Rankine line (orange "
-      "dashed); measured rupture line (purple)";
+  mo.phi_deg = in.phi_crit_deg;
+  mo.mechanism_K = in.dlo_K;
+  char k_dem[64] = "";
+  if (sn.contains("K") && sn["K"].is_number())
+    std::snprintf(k_dem, sizeof k_dem, ", K = %.3f", sn["K"].get<double>());
+  mo.title = "DEM particle rotation of seed 1 at d/H = " +
+             format_number(sn["d_over_H"].get<double>()) + k_dem +
+             ", with the DLO mechanism at phi_crit over it";
   out.overlay_svg = write_particle_map(sn, mo, dir / "mechanism_overlay");
   out.files.push_back("mechanism_overlay.png");
 }

@@ -59,6 +59,7 @@ struct SnapshotMapInputs {
   double toe = 0;                   // m, the wall's toe above the base
   double time_step = 0;             // s, dem.dt
   double phi_crit_deg = 0;
+  double dlo_K = 0;  // the DLO's K at phi_crit, whose mechanism is drawn
   bool passive = true;
 };
 

@@ -531,6 +531,7 @@ json write_outputs(const CompareState& s) {
                : 0.0;
   in.time_step = s.c.get_double("dem.dt");
   in.phi_crit_deg = s.phi_crit;
+  in.dlo_K = s.dlo_K[0];
   in.passive = s.passive;
   const SnapshotMaps maps = write_snapshot_maps(in, s.dir);
   std::optional<BiaxialCurvePlots> biaxial;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -32,6 +33,9 @@ struct ParticleMapOptions {
   double toe_y = 0.0;
   // The measured rupture line from the same toe (deg; <= 0: none).
   double measured_angle_deg = 0.0;
+  // The DLO K the mechanism belongs to (NaN: not said).
+  double mechanism_K = std::numeric_limits<double>::quiet_NaN();
+  double phi_deg = 0.0;  // the strength of the mechanism and Rankine line
   std::string title;
 };
 
