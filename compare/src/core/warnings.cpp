@@ -8,15 +8,11 @@ namespace rampart::compare {
 
 using nlohmann::json;
 
-namespace {
-
-std::string g3(double v) {
+std::string warning_number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", v);
   return text;
 }
-
-}  // namespace
 
 void ensure_warnings(json& summary) {
   if (!summary.contains("warnings")) summary["warnings"] = json::array();
@@ -38,9 +34,9 @@ void add_dem_wall_warnings(json& summary) {
                         : json();
   if (inertial > kQuasiStaticLimit)
     add_warning(summary, "not_quasi_static",
-                "the wall's inertial number I = " + g3(inertial) +
+                "the wall's inertial number I = " + warning_number(inertial) +
                     " is above the quasi-static limit " +
-                    g3(kQuasiStaticLimit) +
+                    warning_number(kQuasiStaticLimit) +
                     " (Li 2020, eq 5.2): K includes inertia; a slower "
                     "wall.velocity or a taller backfill lowers I",
                 {{"inertial_number", inertial},
@@ -50,9 +46,9 @@ void add_dem_wall_warnings(json& summary) {
   const double h0 = summary.value("H0", 0.0);
   if (size > 0 && h0 / size < kMinParticlesOverHeight)
     add_warning(summary, "small_backfill",
-                "the backfill is " + g3(h0 / size) +
+                "the backfill is " + warning_number(h0 / size) +
                     " particles high over the wall, fewer than " +
-                    g3(kMinParticlesOverHeight) +
+                    warning_number(kMinParticlesOverHeight) +
                     ": K swings with single force chains; raise "
                     "wall.height_particles",
                 {{"particles_over_height", h0 / size},
@@ -68,7 +64,7 @@ void add_biaxial_warnings(json& summary) {
                 "the biaxial test did not reach a critical state its detector "
                 "certifies (phi and volume steady over the final window): "
                 "phi_crit = " +
-                    g3(summary.value("phi_crit_deg", 0.0)) +
+                    warning_number(summary.value("phi_crit_deg", 0.0)) +
                     " deg is the last window's, not a critical-state angle; "
                     "a longer biaxial.axial_strain_limit gets closer",
                 {{"phi_crit_deg", summary.value("phi_crit_deg", 0.0)},
@@ -79,13 +75,14 @@ void add_biaxial_warnings(json& summary) {
   const double limit = small ? kQuasiStaticLimitSmallStrain : kQuasiStaticLimit;
   const double inertial = summary.value("inertial_number_max", 0.0);
   if (inertial > limit)
-    add_warning(
-        summary, "not_quasi_static",
-        "the biaxial test's largest inertial number I = " + g3(inertial) +
-            " is above the quasi-static limit " + g3(limit) +
-            " (Li 2020, eq 5.2): its stresses include inertia; a "
-            "slower biaxial.platen_velocity lowers I",
-        {{"inertial_number", inertial}, {"limit", limit}});
+    add_warning(summary, "not_quasi_static",
+                "the biaxial test's largest inertial number I = " +
+                    warning_number(inertial) +
+                    " is above the quasi-static limit " +
+                    warning_number(limit) +
+                    " (Li 2020, eq 5.2): its stresses include inertia; a "
+                    "slower biaxial.platen_velocity lowers I",
+                {{"inertial_number", inertial}, {"limit", limit}});
 }
 
 void add_run_warning_counts(

@@ -10,12 +10,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string g3(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
-
 void seed_warnings(json& summary, const CompareWarningInputs& in) {
   for (std::size_t k = 0; k < in.stats.size(); ++k)
     for (std::size_t i = 0; i < in.stats[k]->inertial_numbers.size(); ++i) {
@@ -24,17 +18,18 @@ void seed_warnings(json& summary, const CompareWarningInputs& in) {
       const long long seed = i < in.seeds.size() ? in.seeds[i] : 0;
       const std::string run =
           in.configuration_names[k] + "/seed_" + std::to_string(i + 1);
-      add_warning(summary, "not_quasi_static",
-                  run + " (scene.seed " + std::to_string(seed) +
-                      "): the wall's inertial number I = " + g3(inertial) +
-                      " is above the quasi-static limit " +
-                      g3(kQuasiStaticLimit) +
-                      " (Li 2020, eq 5.2): its K includes inertia; a slower "
-                      "wall.velocity lowers I",
-                  {{"run", run},
-                   {"seed", seed},
-                   {"inertial_number", inertial},
-                   {"limit", kQuasiStaticLimit}});
+      add_warning(
+          summary, "not_quasi_static",
+          run + " (scene.seed " + std::to_string(seed) +
+              "): the wall's inertial number I = " + warning_number(inertial) +
+              " is above the quasi-static limit " +
+              warning_number(kQuasiStaticLimit) +
+              " (Li 2020, eq 5.2): its K includes inertia; a slower "
+              "wall.velocity lowers I",
+          {{"run", run},
+           {"seed", seed},
+           {"inertial_number", inertial},
+           {"limit", kQuasiStaticLimit}});
     }
   const int seeds = static_cast<int>(in.seeds.size());
   if (seeds < kMinSeedsForInterval)
@@ -58,10 +53,11 @@ void interval_warnings(json& summary, const CompareWarningInputs& in) {
         continue;
       add_warning(summary, "wide_interval",
                   in.configuration_names[k] + ": the 95 % interval of " + name +
-                      " is +-" + g3(m->half_width) + " about " + g3(m->mean) +
-                      ", " + g3(100.0 * m->half_width / m->mean) +
+                      " is +-" + warning_number(m->half_width) + " about " +
+                      warning_number(m->mean) + ", " +
+                      warning_number(100.0 * m->half_width / m->mean) +
                       " % of the mean (over " +
-                      g3(100.0 * kWideIntervalFraction) +
+                      warning_number(100.0 * kWideIntervalFraction) +
                       " %): the seeds disagree; more seeds or a larger "
                       "backfill narrow it",
                   {{"configuration", in.configuration_names[k]},
@@ -80,9 +76,9 @@ void backfill_warning(json& summary, const CompareWarningInputs& in) {
   const double high = own.H0 / own.particle_size;
   if (high < kMinParticlesOverHeight)
     add_warning(summary, "small_backfill",
-                "the backfill is " + g3(high) +
+                "the backfill is " + warning_number(high) +
                     " particles high over the wall, fewer than " +
-                    g3(kMinParticlesOverHeight) +
+                    warning_number(kMinParticlesOverHeight) +
                     ": K swings with single force chains along the travel; "
                     "raise wall.height_particles",
                 {{"particles_over_height", high},
@@ -113,7 +109,7 @@ void design_warnings(json& summary, const CompareWarningInputs& in) {
       for (const json& combo : wall["combinations"]) {
         per += (per.empty() ? "" : ", ") +
                combo["combination"].get<std::string>() + " " +
-               g3(combo["delta_d"].get<double>());
+               warning_number(combo["delta_d"].get<double>());
         deltas[wall["wall"].get<std::string>()]
               [combo["combination"].get<std::string>()] = combo["delta_d"];
       }
@@ -126,8 +122,8 @@ void design_warnings(json& summary, const CompareWarningInputs& in) {
                     which +
                     "): the case does not say (design.delta_from); "
                     "the DEM wall has delta_w = " +
-                    g3(in.wall_delta_deg) + " deg and mobilises " +
-                    g3(in.mobilised_delta_deg) + " deg",
+                    warning_number(in.wall_delta_deg) + " deg and mobilises " +
+                    warning_number(in.mobilised_delta_deg) + " deg",
                 {{"delta_d_deg", deltas},
                  {"wall_delta_deg", in.wall_delta_deg},
                  {"mobilised_delta_deg", in.mobilised_delta_deg}});
@@ -136,11 +132,11 @@ void design_warnings(json& summary, const CompareWarningInputs& in) {
     const json& wall = in.design[0];
     std::string what;
     if (has("height"))
-      what = "height H = " + g3(wall["height_m"].get<double>()) +
+      what = "height H = " + warning_number(wall["height_m"].get<double>()) +
              " m (the DEM's H0; design.height)";
     if (has("unit_weight"))
       what += std::string(what.empty() ? "" : " and ") + "unit weight " +
-              g3(wall["unit_weight_kN_per_m3"].get<double>()) +
+              warning_number(wall["unit_weight_kN_per_m3"].get<double>()) +
               " kN/m3 (design.unit_weight)";
     add_warning(summary, "design_geometry_assumed",
                 "the design forces assume the " + what +

@@ -36,6 +36,9 @@ void add_warning(nlohmann::json& summary, const std::string& code,
                  const std::string& message,
                  const nlohmann::json& numbers = nlohmann::json::object());
 
+// A number as a warning's message prints it: three significant digits.
+std::string warning_number(double v);
+
 // Makes summary["warnings"] exist (an empty list when nothing warned).
 void ensure_warnings(nlohmann::json& summary);
 
