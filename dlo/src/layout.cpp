@@ -65,12 +65,20 @@ bool make_node_layout(const Problem& problem, int target_nodes, NodeLayout* out,
   std::vector<double> ux, uy;
   for (const Vec2& p : v) ux.push_back(p.x - x0), uy.push_back(p.y - y0);
   const double gx = commensurate_unit(ux, tol), gy = commensurate_unit(uy, tol);
-  const int mx = static_cast<int>(std::lround(w / gx)),
-            my = static_cast<int>(std::lround(h / gy));
-  if (mx > 100000 || my > 100000)
+  // In doubles first: a side below the tolerance of the other (a domain
+  // 1e10 times wider than high) has no unit at all.
+  const double ux_cells = std::round(w / gx), uy_cells = std::round(h / gy);
+  if (!(ux_cells >= 1 && uy_cells >= 1 && std::isfinite(ux_cells) &&
+        std::isfinite(uy_cells)))
+    return refuse(why, "nodes", target_nodes,
+                  "cannot be laid out over this " + invalid_value_text(w) +
+                      " x " + invalid_value_text(h) +
+                      " m domain: one side is below 1e-9 of the other");
+  if (ux_cells > 100000 || uy_cells > 100000)
     return refuse(why, "domain",
                   "its vertices share no common lattice (coordinates not "
                   "commensurate)");
+  const int mx = static_cast<int>(ux_cells), my = static_cast<int>(uy_cells);
   // Area of the polygon fixes the spacing for the requested node count.
   double area = 0.0;
   for (std::size_t k = 0; k < v.size(); ++k)
@@ -78,8 +86,22 @@ bool make_node_layout(const Problem& problem, int target_nodes, NodeLayout* out,
   const double spacing = requested_spacing > 0.0
                              ? requested_spacing
                              : std::sqrt(area / target_nodes);
-  const int kx = std::max(1, static_cast<int>(std::lround(w / spacing / mx)));
-  const int ky = std::max(1, static_cast<int>(std::lround(h / spacing / my)));
+  // Counted in doubles first: a slender domain (or a tiny spacing) asks
+  // for more columns than an int holds.
+  const double cx = std::max(1.0, std::round(w / spacing / mx)),
+               cy = std::max(1.0, std::round(h / spacing / my));
+  const double points = (cx * mx + 1.0) * (cy * my + 1.0);
+  if (!(points <= kMaxLatticePoints)) {
+    std::ostringstream what;
+    what << "gives a lattice of " << points << " points over this " << w
+         << " x " << h << " m domain (at most " << kMaxLatticePoints
+         << "): the domain is too slender for it, or the spacing too fine";
+    return refuse(why, requested_spacing > 0.0 ? "spacing" : "nodes",
+                  requested_spacing > 0.0 ? requested_spacing
+                                          : static_cast<double>(target_nodes),
+                  what.str());
+  }
+  const int kx = static_cast<int>(cx), ky = static_cast<int>(cy);
   NodeLayout& L = *out;
   L = NodeLayout{};
   L.origin = {x0, y0};

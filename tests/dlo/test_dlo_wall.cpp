@@ -294,6 +294,31 @@ TEST(DloWall, RefusedInputIsACallStatusNotATermination) {
   EXPECT_EQ(r.invalid.field, "phi");
 }
 
+// A domain too slender for a lattice is refused before anything is
+// allocated, naming the node count: 1e8 m by 1 m at 2000 nodes would be a
+// lattice of 447 215 x 2 points (the spacing sqrt(1e8 / 2000) = 224 m
+// gives one row of cells), and at 1e20 m the height is below the
+// coordinate tolerance of the width. 1e6 m by 1 m still lays out (89 444
+// points, two rows).
+TEST(DloWall, ASlenderDomainIsRefusedBeforeItsLatticeIsBuilt) {
+  for (double width : {1e8, 1e20}) {
+    WallOptions w = wall(30.0, 0.0, WallMode::kPassive, 1);
+    w.width = width;
+    DloOptions o;
+    o.nodes = 2000;
+    const DloResult r = solve_dlo(wall_problem(w), o);
+    EXPECT_EQ(r.call, LpCall::kInvalidProblem) << width;
+    EXPECT_EQ(r.invalid.field, "nodes") << width;
+  }
+  WallOptions w = wall(30.0, 0.0, WallMode::kPassive, 1);
+  w.width = 1e6;
+  NodeLayout layout;
+  rampart::Invalid why;
+  ASSERT_TRUE(make_node_layout(wall_problem(w), 2000, &layout, &why))
+      << why.message();
+  EXPECT_EQ(layout.position.size(), 89444u);
+}
+
 // The velocity field recovered from the jumps: a smooth passive wall
 // pushes the Rankine wedge along at the wall's horizontal speed, lifting
 // it; soil beyond the wedge stays at rest.

@@ -28,12 +28,15 @@ constexpr CaseKey kWallKeys[] = {
     {"base_phi", "dlo.base_phi"},
     {"surcharge", "dlo.surcharge"},
     {"condition", "wall.condition"},
+    // The lattice a slender domain would need (dlo::make_node_layout).
+    {"nodes", "dlo.nodes"},
 };
 // dlo::FootingOptions: its soil and its size.
 constexpr CaseKey kFootingKeys[] = {
     {"phi", "footing.phi"},     {"cohesion", "footing.cohesion"},
     {"gamma", "footing.gamma"}, {"breadth", "footing.breadth"},
     {"depth", "footing.depth"}, {"extent", "footing.extent"},
+    {"nodes", "dlo.nodes"},
 };
 constexpr CaseKey kSolverKeys[] = {
     {"nodes", "dlo.nodes"},

@@ -30,9 +30,6 @@
 
 namespace rampart::dlo {
 
-// The most nodes a DLO may ask for (DloOptions::validate).
-inline constexpr int kMaxNodes = 100000;
-
 struct DloOptions {
   int nodes = 2000;      // target node count, [4, kMaxNodes]
   double spacing = 0.0;  // m; > 0: lattice spacing instead of a node count

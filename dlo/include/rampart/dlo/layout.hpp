@@ -37,13 +37,22 @@ struct NodeLayout {
   std::vector<std::array<int, 2>> on_edge;
 };
 
+// The most nodes a DLO may ask for (DloOptions::validate), and the most
+// points a layout's lattice may span (its bounding box: rounding to whole
+// cells and the corners a polygon cuts off add to the nodes asked for).
+inline constexpr int kMaxNodes = 100000;
+inline constexpr double kMaxLatticePoints = 4.0 * kMaxNodes;
+
 // A lattice with about `target_nodes` nodes and near-square spacing (mean
 // spacing when graded; `grading` > 1 refines it towards the left edge,
 // where the primitive-offset rule no longer applies and only repeated
 // horizontal and vertical lines are dropped), or,
 // when `spacing` > 0, the commensurate lattice nearest that spacing (so
 // halving the spacing nests the old lattice in the new one). False (with
-// `why`) when the problem is invalid or its vertices admit no such lattice.
+// `why`) when the problem is invalid, its vertices admit no such lattice,
+// or the lattice would span more than kMaxLatticePoints (a slender domain:
+// one row of cells at the spacing the node count gives is still longer
+// than that; refused before anything is allocated).
 bool make_node_layout(const Problem& problem, int target_nodes, NodeLayout* out,
                       Invalid* why = nullptr, double spacing = 0.0,
                       double grading = 1.0);
