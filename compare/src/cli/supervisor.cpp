@@ -12,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/output.hpp"
