@@ -218,12 +218,12 @@ TEST(Cli, RunDispatchesDloFootingCases) {
 TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {
   const std::string wall_case =
       std::string(RAMPART_SOURCE_DIR) + "/cases/wall.toml";
+  const std::string small_wall =
+      "dem wall --case " + wall_case +
+      " --set wall.height_particles=6 --set wall.width_ratio=2.5 --set "
+      "wall.travel=0.02";
   const fs::path d = fresh_dir("dem_wall");
-  const CliRun r =
-      rampart("dem wall --case " + wall_case +
-              " --set wall.height_particles=6 --set wall.width_ratio=2.5 --set "
-              "wall.travel=0.02 --out " +
-              d.string());
+  const CliRun r = rampart(small_wall + " --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* f :
        {"summary.json", "series.csv", "snapshots.json", "case.resolved.toml"})
@@ -250,11 +250,7 @@ TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {
   EXPECT_TRUE(small) << s["warnings"].dump();
   EXPECT_NE(r.out.find("rampart: warning [small_backfill]"), std::string::npos);
   const fs::path strict = fresh_dir("dem_wall_strict");
-  const CliRun st =
-      rampart("dem wall --case " + wall_case +
-              " --set wall.height_particles=6 --set wall.width_ratio=2.5 --set "
-              "wall.travel=0.02 --strict --out " +
-              strict.string());
+  const CliRun st = rampart(small_wall + " --strict --out " + strict.string());
   EXPECT_EQ(st.code, 4) << st.out;
   EXPECT_TRUE(fs::exists(strict / "summary.json"));
   EXPECT_FALSE(fs::exists(strict / "error.json"));

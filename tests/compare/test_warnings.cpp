@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "pipeline/compare_warnings.hpp"
 #include "rampart/compare/core/statistics.hpp"
 #include "rampart/compare/core/warnings.hpp"
 
@@ -114,4 +115,26 @@ TEST(Warnings, AStudyCountsItsRunsWarningsByCode) {
   EXPECT_NE(s["warnings"][0]["message"].get<std::string>().find("2 of 3"),
             std::string::npos);
   EXPECT_EQ(warning_codes(slow), "not_quasi_static not_quasi_static");
+}
+
+// A comparison's seed that is not quasi-static is named by its folder,
+// which carries its scene.seed (here seeds 5 and 6: dem/seed_6), with the
+// seed and I; two seeds also warn too_few_seeds.
+TEST(Warnings, AComparisonNamesTheSeedThatIsNotQuasiStatic) {
+  DemStats own;
+  own.inertial_numbers = {5e-4, 2e-3};
+  own.H0 = 20.0;
+  own.particle_size = 1.0;
+  CompareWarningInputs in;
+  in.configuration_names = {"dem"};
+  in.stats = {&own};
+  in.seeds = {5, 6};
+  json s = json::object();
+  add_compare_warnings(s, in);
+  ASSERT_EQ(codes(s),
+            (std::vector<std::string>{"not_quasi_static", "too_few_seeds"}));
+  EXPECT_EQ(s["warnings"][0]["run"], "dem/seed_6");
+  EXPECT_EQ(s["warnings"][0]["seed"], 6);
+  EXPECT_EQ(s["warnings"][0]["inertial_number"], 2e-3);
+  EXPECT_EQ(s["warnings"][1]["seeds"], 2);
 }

@@ -49,9 +49,13 @@ std::vector<DesignKp> design_passive_coefficients(
     if (!m.ok) throw std::runtime_error(m.message);
     d.sokolovskii = m.K;
     // DA2 and DA3 share DA1's design strengths: one DLO per pair.
-    for (const DesignKp& e : out)
-      if (dlo && e.phi_d == d.phi_d && e.delta_d == d.delta_d) d.dlo = e.dlo;
-    if (dlo && d.dlo == 0.0) d.dlo = dlo(d.phi_d, d.delta_d);
+    if (dlo) {
+      const auto same =
+          std::find_if(out.begin(), out.end(), [&](const auto& e) {
+            return e.phi_d == d.phi_d && e.delta_d == d.delta_d;
+          });
+      d.dlo = same != out.end() ? same->dlo : dlo(d.phi_d, d.delta_d);
+    }
     out.push_back(d);
   }
   return out;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <set>
@@ -440,6 +441,12 @@ fs::path write_resolved_case(const fs::path& dir, const Case& c) {
   const fs::path path = dir / "case.resolved.toml";
   write_file_atomic(path, c.to_toml());
   return path;
+}
+
+std::optional<std::string> read_resolved_case(const fs::path& dir) {
+  std::ifstream in(dir / "case.resolved.toml", std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 }  // namespace rampart::compare

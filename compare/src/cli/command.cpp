@@ -2,9 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 
 #include "rampart/compare/case/default_case.hpp"
@@ -75,21 +73,18 @@ std::string first_difference(const std::string& now, const std::string& was) {
 
 void claim_out_dir(const fs::path& out, const rc::Case& c, bool force) {
   if (force) return;
-  const fs::path resolved = out / "case.resolved.toml";
-  std::error_code ec;
   const std::string rule = "; give another --out, or --force to write over it";
-  if (fs::exists(resolved, ec)) {
-    std::ifstream in(resolved, std::ios::binary);
-    const std::string was{std::istreambuf_iterator<char>(in), {}};
+  if (const std::optional<std::string> was = rc::read_resolved_case(out)) {
     const std::string now = c.to_toml();
-    if (was != now)
+    if (*was != now)
       throw rc::InputError("--out " + out.string() +
                                " holds the run of another case: its "
                                "case.resolved.toml differs first at " +
-                               first_difference(now, was) + rule,
+                               first_difference(now, *was) + rule,
                            "out");
     return;
   }
+  std::error_code ec;
   if (fs::exists(out / "summary.json", ec))
     throw rc::InputError("--out " + out.string() +
                              " holds a study's or another command's "

@@ -26,33 +26,45 @@ void add_warning(json& summary, const std::string& code,
   summary["warnings"].push_back(std::move(w));
 }
 
+void add_wall_inertia_warning(json& summary, double inertial,
+                              const std::string& where, json numbers) {
+  ensure_warnings(summary);
+  if (!(inertial > kQuasiStaticLimit)) return;
+  numbers["inertial_number"] = inertial;
+  numbers["limit"] = kQuasiStaticLimit;
+  add_warning(summary, "not_quasi_static",
+              where +
+                  "the wall's inertial number I = " + warning_number(inertial) +
+                  " is above the quasi-static limit " +
+                  warning_number(kQuasiStaticLimit) +
+                  " (Li 2020, eq 5.2): its K includes inertia; a slower "
+                  "wall.velocity or a taller backfill lowers I",
+              numbers);
+}
+
+void add_small_backfill_warning(json& summary, double particles_over_height) {
+  ensure_warnings(summary);
+  if (!(particles_over_height < kMinParticlesOverHeight)) return;
+  add_warning(summary, "small_backfill",
+              "the backfill is " + warning_number(particles_over_height) +
+                  " particles high over the wall, fewer than " +
+                  warning_number(kMinParticlesOverHeight) +
+                  ": K swings with single force chains along the travel; "
+                  "raise wall.height_particles",
+              {{"particles_over_height", particles_over_height},
+               {"minimum", kMinParticlesOverHeight}});
+}
+
 void add_dem_wall_warnings(json& summary) {
   ensure_warnings(summary);
-  const double inertial = summary.value("inertial_number", 0.0);
   const json seed = summary.contains("case")
                         ? summary["case"]["scene"].value("seed", json())
                         : json();
-  if (inertial > kQuasiStaticLimit)
-    add_warning(summary, "not_quasi_static",
-                "the wall's inertial number I = " + warning_number(inertial) +
-                    " is above the quasi-static limit " +
-                    warning_number(kQuasiStaticLimit) +
-                    " (Li 2020, eq 5.2): K includes inertia; a slower "
-                    "wall.velocity or a taller backfill lowers I",
-                {{"inertial_number", inertial},
-                 {"limit", kQuasiStaticLimit},
-                 {"seed", seed}});
+  add_wall_inertia_warning(summary, summary.value("inertial_number", 0.0), "",
+                           {{"seed", seed}});
   const double size = summary.value("particle_size", 0.0);
-  const double h0 = summary.value("H0", 0.0);
-  if (size > 0 && h0 / size < kMinParticlesOverHeight)
-    add_warning(summary, "small_backfill",
-                "the backfill is " + warning_number(h0 / size) +
-                    " particles high over the wall, fewer than " +
-                    warning_number(kMinParticlesOverHeight) +
-                    ": K swings with single force chains; raise "
-                    "wall.height_particles",
-                {{"particles_over_height", h0 / size},
-                 {"minimum", kMinParticlesOverHeight}});
+  if (size > 0)
+    add_small_backfill_warning(summary, summary.value("H0", 0.0) / size);
 }
 
 void add_biaxial_warnings(json& summary) {

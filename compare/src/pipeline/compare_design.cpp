@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "pipeline/dem_seeds.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/theory/design_check.hpp"
 
@@ -17,9 +18,6 @@ const char* kMethods[] = {"rankine", "coulomb", "powrie", "sokolovskii", "dlo"};
 // comparison's dlo_failures).
 const std::string kDesignDloFailed =
     "the DLO at the design strengths failed (dlo_failures)";
-
-const std::string kNoHalfPercent =
-    "no DEM seed reached d/H = 0.5 % (wall.travel too short)";
 
 // One wall kind the check is made for.
 struct DesignWall {
@@ -83,7 +81,6 @@ json combination_json(const theory::DesignKp& d,
   // The earlier flat fields, for readers of older summaries.
   for (const char* m : kMethods) j[m] = K[m];
   if (K["dlo"].is_null()) j["dlo_null_reason"] = kDesignDloFailed;
-  j["gamma_G"] = f.gamma_G;
   return j;
 }
 

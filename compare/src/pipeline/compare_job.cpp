@@ -343,10 +343,6 @@ void run_dlo(CompareState& s) {
                           : NAN);
 }
 
-// Why a DEM K at d/H = 0.5 % is missing: no seed got there.
-const std::string kNoHalfPercent =
-    "no DEM seed reached d/H = 0.5 % (wall.travel too short)";
-
 // One row of the comparison: a model's K at a pair, and the DEM's ratios
 // to it.
 // A K that is absent by design (a DLO that failed, recorded in

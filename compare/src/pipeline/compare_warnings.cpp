@@ -13,23 +13,14 @@ using nlohmann::json;
 void seed_warnings(json& summary, const CompareWarningInputs& in) {
   for (std::size_t k = 0; k < in.stats.size(); ++k)
     for (std::size_t i = 0; i < in.stats[k]->inertial_numbers.size(); ++i) {
-      const double inertial = in.stats[k]->inertial_numbers[i];
-      if (!(inertial > kQuasiStaticLimit)) continue;
       const long long seed = i < in.seeds.size() ? in.seeds[i] : 0;
+      // The seed's folder is named by its scene.seed (dem_seeds.hpp).
       const std::string run =
-          in.configuration_names[k] + "/seed_" + std::to_string(i + 1);
-      add_warning(
-          summary, "not_quasi_static",
-          run + " (scene.seed " + std::to_string(seed) +
-              "): the wall's inertial number I = " + warning_number(inertial) +
-              " is above the quasi-static limit " +
-              warning_number(kQuasiStaticLimit) +
-              " (Li 2020, eq 5.2): its K includes inertia; a slower "
-              "wall.velocity lowers I",
-          {{"run", run},
-           {"seed", seed},
-           {"inertial_number", inertial},
-           {"limit", kQuasiStaticLimit}});
+          in.configuration_names[k] + "/seed_" + std::to_string(seed);
+      add_wall_inertia_warning(
+          summary, in.stats[k]->inertial_numbers[i],
+          run + " (scene.seed " + std::to_string(seed) + "): ",
+          {{"run", run}, {"seed", seed}});
     }
   const int seeds = static_cast<int>(in.seeds.size());
   if (seeds < kMinSeedsForInterval)
@@ -72,17 +63,8 @@ void interval_warnings(json& summary, const CompareWarningInputs& in) {
 
 void backfill_warning(json& summary, const CompareWarningInputs& in) {
   const DemStats& own = *in.stats.front();
-  if (!(own.particle_size > 0)) return;
-  const double high = own.H0 / own.particle_size;
-  if (high < kMinParticlesOverHeight)
-    add_warning(summary, "small_backfill",
-                "the backfill is " + warning_number(high) +
-                    " particles high over the wall, fewer than " +
-                    warning_number(kMinParticlesOverHeight) +
-                    ": K swings with single force chains along the travel; "
-                    "raise wall.height_particles",
-                {{"particles_over_height", high},
-                 {"minimum", kMinParticlesOverHeight}});
+  if (own.particle_size > 0)
+    add_small_backfill_warning(summary, own.H0 / own.particle_size);
 }
 
 void dlo_warnings(json& summary, const CompareWarningInputs& in) {

@@ -46,6 +46,11 @@ struct DemStats {
   std::vector<double> inertial_numbers;  // the wall's I, one per seed
 };
 
+// Why a DEM K at d/H = 0.5 % is missing (DemStats::k_half has n = 0): no
+// seed got there.
+inline const std::string kNoHalfPercent =
+    "no DEM seed reached d/H = 0.5 % (wall.travel too short)";
+
 // Reads each seed's summary.json and series.csv; throws OutputError when
 // a summary is missing.
 DemStats read_dem_stats(const std::vector<std::filesystem::path>& seed_dirs);

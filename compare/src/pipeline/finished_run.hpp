@@ -3,8 +3,6 @@
 #pragma once
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -40,10 +38,8 @@ inline nlohmann::json required_json(const std::filesystem::path& p) {
 inline bool holds_finished_run_of(const std::filesystem::path& dir,
                                   const Case& c) {
   if (!read_json_file(dir / "summary.json")) return false;
-  std::ifstream in(dir / "case.resolved.toml", std::ios::binary);
-  if (!in) return false;
-  const std::string text{std::istreambuf_iterator<char>(in), {}};
-  return text == c.to_toml();
+  const std::optional<std::string> text = read_resolved_case(dir);
+  return text && *text == c.to_toml();
 }
 
 }  // namespace rampart::compare

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,5 +83,9 @@ void apply_overrides(Case& c, const std::vector<std::string>& overrides);
 // returns its path.
 std::filesystem::path write_resolved_case(const std::filesystem::path& dir,
                                           const Case& c);
+
+// The text of DIR/case.resolved.toml as a run wrote it (to set against
+// another case's to_toml()); nullopt when there is none.
+std::optional<std::string> read_resolved_case(const std::filesystem::path& dir);
 
 }  // namespace rampart::compare

@@ -42,6 +42,18 @@ std::string warning_number(double v);
 // Makes summary["warnings"] exist (an empty list when nothing warned).
 void ensure_warnings(nlohmann::json& summary);
 
+// not_quasi_static for a DEM wall whose inertial number is above
+// kQuasiStaticLimit (nothing otherwise): `where` ("dem/seed_1 (scene.seed
+// 1): ", or empty) starts the message, `numbers` (an object: run, seed)
+// join inertial_number and limit.
+void add_wall_inertia_warning(nlohmann::json& summary, double inertial,
+                              const std::string& where, nlohmann::json numbers);
+
+// small_backfill for a backfill `particles_over_height` particle sizes high
+// at the wall, when that is below kMinParticlesOverHeight.
+void add_small_backfill_warning(nlohmann::json& summary,
+                                double particles_over_height);
+
 // The scene-level checks every DEM wall run makes: not_quasi_static
 // (inertial_number above kQuasiStaticLimit) and small_backfill (H0 /
 // particle_size below kMinParticlesOverHeight), from its summary's fields.
