@@ -25,9 +25,9 @@ TEST(DesignCheck, CombinationsFactorStrengthAndPickTheGoverningOne) {
   // phi_k = 35, phi_cv = 30, precast wall (k = 2/3).
   const auto rows = theory::design_passive_coefficients(35.0, 30.0, 2.0 / 3.0);
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_EQ(rows[0].combination, "DA1-C1");
-  EXPECT_EQ(rows[2].combination, "DA2");
-  EXPECT_EQ(rows[3].combination, "DA3");
+  EXPECT_EQ(rows[0].factors.name, "DA1-C1");
+  EXPECT_EQ(rows[2].factors.name, "DA2");
+  EXPECT_EQ(rows[3].factors.name, "DA3");
   // DA2 has DA1-C1's strengths (M1), DA3 DA1-C2's (M2).
   EXPECT_EQ(rows[2].phi_d, rows[0].phi_d);
   EXPECT_EQ(rows[3].delta_d, rows[1].delta_d);

@@ -33,8 +33,6 @@ std::vector<DesignKp> design_passive_coefficients(
   for (const Ec7Combination& c : ec7_combinations()) {
     DesignKp d;
     d.factors = c;
-    d.combination = c.name;
-    d.gamma_G = c.gamma_G;
     d.phi_d = design_friction_deg(phi_k, c.gamma_phi);
     const double delta =
         friction.from_wall_type

@@ -55,9 +55,9 @@ json combination_json(const theory::DesignKp& d,
                       const theory::DesignGeometry& g,
                       const theory::DesignAction& a, bool has_action) {
   const theory::Ec7Combination& f = d.factors;
-  json j = {{"combination", d.combination}, {"gamma_phi", f.gamma_phi},
-            {"gamma_G", f.gamma_G},         {"gamma_Q", f.gamma_Q},
-            {"gamma_Re", f.gamma_Re},       {"phi_d", d.phi_d},
+  json j = {{"combination", f.name},  {"gamma_phi", f.gamma_phi},
+            {"gamma_G", f.gamma_G},   {"gamma_Q", f.gamma_Q},
+            {"gamma_Re", f.gamma_Re}, {"phi_d", d.phi_d},
             {"delta_d", d.delta_d}};
   json K = json::object(), P = json::object(), U = json::object();
   const double effect = theory::design_effect(a, f);
@@ -109,7 +109,7 @@ json wall_json(const DesignWall& w, const Case& c, const DesignInputs& in,
             {"surcharge_kPa", g.surcharge},
             {"assumed", assumed},
             {"combinations", combos},
-            {"governing", gov.combination},
+            {"governing", gov.factors.name},
             {"governed_by",
              has_action ? "the largest utilisation E_d / R_d (sokolovskii)"
                         : "the smallest K_p,d / (gamma_G gamma_R;e) "

@@ -54,13 +54,11 @@ struct DesignWallFriction {
 };
 
 struct DesignKp {
-  Ec7Combination factors;
-  std::string combination;  // factors.name
-  double phi_d = 0.0;       // deg, factored phi' (peak or critical, as given)
-  double delta_d = 0.0;     // deg
+  Ec7Combination factors;  // the combination's name and partial factors
+  double phi_d = 0.0;      // deg, factored phi' (peak or critical, as given)
+  double delta_d = 0.0;    // deg
   double rankine = 0.0, coulomb = 0.0, powrie = 0.0, sokolovskii = 0.0;
   double dlo = 0.0;  // 0 when no DLO was given
-  double gamma_G = 1.0;
 };
 
 // Design K_p of each combination for strength phi_k, critical angle
