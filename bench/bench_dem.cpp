@@ -2,17 +2,25 @@
 // discs, dodecagons (two fixtures each) and Voronoi particles, and what
 // the contact record adds. Prints a table; decides nothing.
 //
-// Scene: particles on a square lattice of spacing 1.15 d in a box, falling
-// under gravity 9.81 m/s2 onto each other for `warmup` steps (so most are
-// in contact, as in a backfill). Then, in interleaved blocks on the same
-// scene, three modes are timed and their medians printed:
+// Scenes (--scene):
+//   bed     (default) a bed of fixed depth, 20 rows of a square lattice of
+//           spacing 1.15 d, as many columns as the count needs, settled
+//           under 9.81 m/s2 for `warmup` steps with sleeping off (a
+//           backfill under a moving wall never sleeps): every count has
+//           the same depth, fall and contacts per particle, so the cost
+//           per particle-step shows how the engine scales, not the scene;
+//   column  the same lattice in a square block (as deep as wide), which
+//           at 5000 and more particles is still collapsing when timed.
+// Then, in interleaved blocks on the same scene, three modes are timed
+// and their medians printed, with the contacts per particle (touching
+// body pairs x 2 / particles) at the end:
 //   bare       b2World::Step alone (the record is built only on demand);
 //   record     the whole contact record read after every step;
 //   wall_use   one body's record every step and the whole record every
 //              200 steps (what the wall scene reads).
 //
-//   build/bench_dem [--max-particles N] [--blocks B] [--block S]
-//                   [--warmup W]
+//   build/bench_dem [--scene bed|column] [--max-particles N] [--blocks B]
+//                   [--block S] [--warmup W]
 //   build/bench_dem --full-wall
 #include <algorithm>
 #include <chrono>
@@ -57,6 +65,7 @@ enum class Mode { kBare, kFullRecord, kOneBody };
 struct Timings {
   double bare = 0, full = 0, one_body = 0;  // median ms per step
   int made = 0;
+  double contacts_per_particle = 0;  // 2 x touching pairs / particles
 };
 
 double median(std::vector<double> v) {
@@ -68,14 +77,17 @@ double median(std::vector<double> v) {
 // One scene, its three modes timed in interleaved blocks of `block` steps
 // (`blocks` rounds): the pile keeps evolving, and interleaving gives every
 // mode the same mix of states.
-Timings time_modes(const packing::ParticleList& list, int warmup, int blocks,
-                   int block) {
+Timings time_modes(const packing::ParticleList& list, bool bed, int warmup,
+                   int blocks, int block) {
   dem::WorldOptions wo;
   wo.gravity = 9.81;
   dem::World world(wo);
+  world.set_sleeping_allowed(false);
   const int n = static_cast<int>(list.size());
+  constexpr int kBedRows = 20;
   const int across =
-      static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+      bed ? (n + kBedRows - 1) / kBedRows
+          : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const double pitch = 1.15;
   const double w = across * pitch;
   const dem::BodyId base = world.add_static_edge({0, 0}, {w, 0}, 0.4663).id;
@@ -109,6 +121,12 @@ Timings time_modes(const packing::ParticleList& list, int warmup, int blocks,
           block);
     }
   }
+  int touching = 0;
+  for (const auto& c : world.contacts().pairs())
+    if (world.kind(c.a) == dem::BodyKind::kParticle &&
+        world.kind(c.b) == dem::BodyKind::kParticle)
+      ++touching;
+  t.contacts_per_particle = 2.0 * touching / std::max(1, t.made);
   t.bare = median(ms[0]);
   t.full = median(ms[1]);
   t.one_body = median(ms[2]);
@@ -118,7 +136,8 @@ Timings time_modes(const packing::ParticleList& list, int warmup, int blocks,
 }  // namespace
 
 int main(int argc, char** argv) {
-  int max_particles = 10000, blocks = 9, block = 20, warmup = 100;
+  int max_particles = 10000, blocks = 9, block = 20, warmup = 300;
+  bool bed = true;
   // --full-wall: the full-size passive wall of Li (2020), ch. 7 (the scene's
   // defaults: dodecagons, condition B, H = 20 sizes, W = 4 H, travel to
   // d/H = 1), timed once; about half an hour.
@@ -143,18 +162,24 @@ int main(int argc, char** argv) {
       block = std::max(1, std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--warmup"))
       warmup = std::max(0, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--scene"))
+      bed = std::strcmp(argv[i + 1], "column") != 0;
   }
-  std::printf("%10s %10s %10s %12s %12s %12s %10s %10s\n", "shape", "particles",
-              "bodies", "ms_bare", "ms_record", "ms_wall_use", "record",
-              "wall_use");
+  std::printf("scene: %s, %d warm-up steps\n", bed ? "bed (20 rows)" : "column",
+              warmup);
+  std::printf("%10s %10s %10s %12s %12s %12s %10s %10s %14s %10s\n", "shape",
+              "particles", "bodies", "ms_bare", "ms_record", "ms_wall_use",
+              "record", "wall_use", "us_per_p_step", "contacts");
   for (const char* kind : {"disc", "dodecagon", "voronoi"}) {
     for (int n : {500, 1000, 2000, 5000, 10000}) {
       if (n > max_particles) continue;
-      const Timings t = time_modes(shapes(kind, n), warmup, blocks, block);
-      std::printf("%10s %10d %10d %12.3f %12.3f %12.3f %9.1f%% %9.1f%%\n", kind,
-                  n, t.made, t.bare, t.full, t.one_body,
-                  100.0 * (t.full / t.bare - 1.0),
-                  100.0 * (t.one_body / t.bare - 1.0));
+      const Timings t =
+          time_modes(shapes(kind, n), bed, warmup, blocks, block);
+      std::printf(
+          "%10s %10d %10d %12.3f %12.3f %12.3f %9.1f%% %9.1f%% %14.3f %10.2f\n",
+          kind, n, t.made, t.bare, t.full, t.one_body,
+          100.0 * (t.full / t.bare - 1.0), 100.0 * (t.one_body / t.bare - 1.0),
+          1e3 * t.bare / std::max(1, t.made), t.contacts_per_particle);
       std::fflush(stdout);
     }
   }

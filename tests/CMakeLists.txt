@@ -42,6 +42,7 @@ rampart_test(test_compare compare
   compare/test_finite_summary.cpp
   compare/test_inline_figures.cpp
   compare/test_warnings.cpp
+  compare/test_inertial_rates.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"

@@ -8,6 +8,7 @@
 
 #include "rampart/base/angles.hpp"
 #include "rampart/dem/biaxial_scene.hpp"
+#include "rampart/dem/inertial_number.hpp"
 
 namespace rampart::dem {
 namespace {
@@ -180,9 +181,9 @@ void BiaxialScene::complete_stress_measures(BiaxialRow* row) const {
   r.q = r.sigma1 - r.sigma3;
   r.phi_mob_deg = mobilised_friction_deg(r.sigma1, r.sigma3);
   r.q_over_p = r.s > 0 ? r.q / r.s : 0.0;
-  const double rate = r.height > 0 ? options_.shear_velocity() / r.height : 0.0;
+  const double rate = r.height > 0 ? shear_speed_ / r.height : 0.0;
   r.inertial_number =
-      r.s > 0 ? rate * d_ / std::sqrt(r.s / options_.particles.density) : 0.0;
+      inertial_number(rate, d_, r.s, options_.particles.density);
 }
 
 }  // namespace rampart::dem

@@ -56,6 +56,9 @@ bool BiaxialSceneOptions::validate(Invalid* why) const {
   if (!in(b.platen_velocity, 0.0, 0.1))
     return refuse(why, "biaxial.platen_velocity", b.platen_velocity,
                   "must be in [0, 0.1] m/s (0: the protocol's)");
+  if (!in(b.inertial_number, 0.0, 0.1))
+    return refuse(why, "biaxial.inertial_number", b.inertial_number,
+                  "must be in [0, 0.1] (0: biaxial.platen_velocity)");
   if (!in(b.axial_strain_limit, 0.0, 0.5) || b.axial_strain_limit == 0.0)
     return refuse(why, "biaxial.axial_strain_limit", b.axial_strain_limit,
                   "must be in (0, 0.5]");

@@ -28,6 +28,7 @@
 #include <utility>
 
 #include "rampart/dem/biaxial_scene.hpp"
+#include "rampart/dem/inertial_number.hpp"
 #include "ramps.hpp"
 #include "scene_skeleton.hpp"
 
@@ -301,7 +302,17 @@ RunStatus BiaxialScene::shear() {
   } else if (!(interval > 0)) {
     interval = limit / 150.0;
   }
-  const double v = options_.shear_velocity();
+  const double I = options_.biaxial.inertial_number;
+  shear_speed_ = I > 0 ? platen_speed_for_inertial_number(
+                             I, H0_, d_, options_.biaxial.confining_pressure,
+                             options_.particles.density)
+                       : options_.shear_velocity();
+  if (!(shear_speed_ > 0.0 && shear_speed_ <= 0.1))
+    return fail(Termination::kInvalidInput,
+                "biaxial.inertial_number: gives a platen speed of " +
+                    std::to_string(shear_speed_) +
+                    " m/s on the confined sample, outside (0, 0.1] m/s");
+  const double v = shear_speed_;
   const double dt = world_->options().dt;
   // Rows carry the platen stresses averaged over the steps since the
   // previous row (row 0: the confinement's last servo window).
@@ -366,6 +377,7 @@ void BiaxialScene::summarise() {
   summarise_run(world_.get(), seconds_, d_, &s);
   s.confinement_steps = confinement_steps_;
   s.shear_steps = shear_steps_;
+  s.shear_speed = shear_speed_;
   s.confinement_error = confinement_error_;
 }
 

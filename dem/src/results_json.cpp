@@ -39,7 +39,8 @@ void to_json(nlohmann::json& j, const WallSummary& s) {
        {"seconds", s.seconds},
        {"ms_per_step", s.ms_per_step},
        {"inertial_number", s.inertial_number},
-       {"quasi_static", s.quasi_static}};
+       {"quasi_static", s.quasi_static},
+       {"wall_speed", s.wall_speed}};
 }
 
 void to_json(nlohmann::json& j, const WallResult& r) {
@@ -119,6 +120,7 @@ void to_json(nlohmann::json& j, const BiaxialSummary& s) {
        {"volumetric_strain_final", s.volumetric_strain_final},
        {"G0", s.small_strain ? nlohmann::json(s.G0) : nlohmann::json()},
        {"inertial_number_max", s.inertial_number_max},
+       {"shear_speed", s.shear_speed},
        {"particle_size", s.particle_size},
        {"particles", s.particles},
        {"steps", s.steps},

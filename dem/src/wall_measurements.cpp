@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "rampart/base/angles.hpp"
+#include "rampart/dem/inertial_number.hpp"
 #include "rampart/dem/wall_scene.hpp"
 #include "rampart/packing/descriptors.hpp"
 #include "scene_skeleton.hpp"
@@ -171,8 +172,9 @@ WallRow WallScene::measure() const {
     ke += 0.5 * w.mass(id) * dot(vel, vel) + 0.5 * w.inertia(id) * om * om;
   }
   row.kinetic_energy = ke;
-  const double gamma_dot = options_.wall.velocity / H0_;
-  row.inertial_number = gamma_dot * d_ / std::sqrt(0.5 * g * H0_);
+  // p = rho_s g H0 / 2: the mean vertical stress over the retained height.
+  row.inertial_number =
+      inertial_number(speed_ / H0_, d_, 0.5 * rho * g * H0_, rho);
   return row;
 }
 

@@ -63,6 +63,9 @@ bool WallSceneOptions::validate(Invalid* why) const {
     return refuse(why, "wall.friction", w.friction, "must be in [0, 1]");
   if (!in(w.velocity, 0.0, 0.1) || w.velocity == 0.0)
     return refuse(why, "wall.velocity", w.velocity, "must be in (0, 0.1] m/s");
+  if (!in(w.inertial_number, 0.0, 0.1))
+    return refuse(why, "wall.inertial_number", w.inertial_number,
+                  "must be in [0, 0.1] (0: wall.velocity)");
   // A travel below 1e-5 of the width is no test: at the smallest backfill
   // it moves the wall less than Box2D's 0.005 m linear slop.
   if (!in(w.travel, 1e-5, 1.0))

@@ -31,6 +31,7 @@
 #include <string>
 #include <utility>
 
+#include "rampart/dem/inertial_number.hpp"
 #include "rampart/dem/wall_scene.hpp"
 #include "ramps.hpp"
 #include "scene_skeleton.hpp"
@@ -245,7 +246,6 @@ RunStatus WallScene::move_wall() {
   // test's wall friction applies from the motion on.
   world_->set_friction(wall_, options_.wall.friction);
   const double dir = options_.wall.mode == WallMode::kPassive ? 1.0 : -1.0;
-  const double v = dir * options_.wall.velocity;
   const double travel = options_.wall.travel * W_;
   const double dt = world_->options().dt;
   // Start of motion: reference poses for the snapshots, H0 for d/H.
@@ -262,6 +262,16 @@ RunStatus WallScene::move_wall() {
   if (!(H0_ > 0.0))
     return fail(Termination::kInvalidInput,
                 "move wall: no backfill next to the wall (H = 0)");
+  speed_ = options_.wall.inertial_number > 0
+               ? wall_speed_for_inertial_number(options_.wall.inertial_number,
+                                                H0_, d_, world_->gravity())
+               : options_.wall.velocity;
+  if (!(speed_ > 0.0 && speed_ <= 0.1))
+    return fail(Termination::kInvalidInput,
+                "wall.inertial_number: gives a wall speed of " +
+                    std::to_string(speed_) +
+                    " m/s on the deposited backfill, outside (0, 0.1] m/s");
+  const double v = dir * speed_;
   std::vector<double> snaps = options_.output.snapshots;
   std::sort(snaps.begin(), snaps.end());
   std::size_t next_snap = 0;
@@ -345,6 +355,7 @@ void WallScene::summarise() {
   s.H0 = H0_;
   s.W = W_;
   s.motion_steps = motion_steps_;
+  s.wall_speed = speed_;
   s.inertial_number =
       result_.rows.empty() ? 0.0 : result_.rows.front().inertial_number;
   s.quasi_static = s.inertial_number < 1e-3;

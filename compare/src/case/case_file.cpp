@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/case/presets.hpp"
 #include "rampart/compare/case/toml_depth.hpp"
 
@@ -409,6 +410,7 @@ Case load_case_string(std::string_view text,
     overridden.insert(
         std::string(trim(std::string_view(o).substr(0, o.find('=')))));
   apply_presets(c, given, overridden);
+  apply_inertial_numbers(c, given, overridden);
   c.validate();
   return c;
 }

@@ -146,6 +146,7 @@ std::vector<FieldSpec> build_schema() {
     real("wall.width_ratio", 4.0, in(0.5, 100), "-; backfill width / height"),
     real("wall.friction", 0.0, in(0, 1), "-; wall's local friction coefficient tan(delta_w)"),
     real("wall.velocity", 0.006, range(open(0), closed(0.1)), "m/s; wall speed"),
+    real("wall.inertial_number", 0.0, in(0, 0.1), "-; > 0: the wall speed from this target inertial number (Li 2020, eq 5.2) on the nominal backfill, v = I H0 sqrt(g H0 / 2) / d; 0: wall.velocity"),
     real("wall.travel", 0.25, in(1e-5, 1), "-; wall travel as a fraction of the backfill width (travel x W / (velocity x dt) steps, at most 10^7)"),
     text("wall.stop", "travel", one_of({"travel", "settled"}), "travel: the wall moves the whole travel; settled: it stops once K has settled (three windows after the peak agree within settle_tolerance; travel is the cap)"),
     real("wall.settle_window", 0.05, range(open(0), closed(1)), "d/H; width of each of the three windows of the settle rule"),
@@ -153,7 +154,8 @@ std::vector<FieldSpec> build_schema() {
 
     integer("biaxial.width_particles", 40, in(4, 1000), "-; specimen width in particle sizes (scaling ratio)"),
     real("biaxial.confining_pressure", 1000.0, range(open(0), closed(1e9)), "Pa"),
-    real("biaxial.platen_velocity", 0.005, range(open(0), closed(0.1)), "m/s"),
+    real("biaxial.platen_velocity", 0.005, range(open(0), closed(0.1)), "m/s; shearing platen speed"),
+    real("biaxial.inertial_number", 0.0, in(0, 0.1), "-; > 0: the platen speed from this target inertial number (Li 2020, eq 5.2) when shearing starts, v = 2 width_particles I sqrt(confining_pressure / density); 0: biaxial.platen_velocity"),
     real("biaxial.axial_strain_limit", 0.15, range(open(0), closed(0.5)), "-; test stops at this axial strain"),
     text("biaxial.protocol", "strength", one_of({"strength", "small-strain"}), "strength: shear to axial_strain_limit; small-strain: to deviatoric_strain_limit and report G0"),
     real("biaxial.deviatoric_strain_limit", 2e-5, range(open(0), closed(0.1)), "-; small-strain stop, (e1 - e3) / 2 (0.002 %)"),

@@ -9,6 +9,7 @@
 #include "jobs/case_keys.hpp"
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/warnings.hpp"
@@ -90,6 +91,7 @@ dem::BiaxialSceneOptions dem_biaxial_options(const Case& c) {
                                    &b.protocol))
     throw InputError("biaxial.protocol: unknown value", "biaxial.protocol");
   b.platen_velocity = c.get_double("biaxial.platen_velocity");
+  b.inertial_number = c.get_double("biaxial.inertial_number");
   b.axial_strain_limit = c.get_double("biaxial.axial_strain_limit");
   b.deviatoric_strain_limit = c.get_double("biaxial.deviatoric_strain_limit");
   b.platen_friction = c.get_double("biaxial.platen_friction");
@@ -139,6 +141,7 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   nlohmann::json backfill_summary;
   dem::BiaxialScene scene(o,
                           biaxial_backfill_from_case(c, o, &backfill_summary));
+  print_loading_rate(c, "biaxial");
   ProgressLine progress("biaxial");
   scene.set_progress([&progress](const dem::BiaxialRow& row, double f) {
     if (row.step == 0) progress.start();
@@ -162,6 +165,8 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   // The scene's result, and what the case layer knows of the run.
   nlohmann::json summary = r;
   summary["scene"] = "biaxial";
+  summary["loading_rate"] =
+      loading_rate_json(c, "biaxial", r.summary.shear_speed);
   summary["protocol"] = dem::biaxial_protocol_name(o.biaxial.protocol);
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;

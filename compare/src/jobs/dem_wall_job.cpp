@@ -11,6 +11,7 @@
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/warnings.hpp"
@@ -96,6 +97,7 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   o.wall.width_ratio = wall_width_ratio(c);
   o.wall.friction = c.get_double("wall.friction");
   o.wall.velocity = c.get_double("wall.velocity");
+  o.wall.inertial_number = c.get_double("wall.inertial_number");
   o.wall.travel = c.get_double("wall.travel");
   o.stop.when_settled = c.get_string("wall.stop") == "settled";
   o.stop.window = c.get_double("wall.settle_window");
@@ -155,6 +157,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
   prepare_output_dir(dir);
   nlohmann::json backfill_summary;
   dem::WallScene scene(o, wall_backfill_from_case(c, o, &backfill_summary));
+  print_loading_rate(c, "wall");
   ProgressLine progress("wall");
   scene.set_progress([&progress](const dem::WallRow& row, double f) {
     if (row.step == 0) progress.start();
@@ -176,6 +179,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
   // The scene's result, and what the case layer knows of the run.
   nlohmann::json summary = r;
   summary["scene"] = "wall";
+  summary["loading_rate"] = loading_rate_json(c, "wall", r.summary.wall_speed);
   summary["mode"] = dem::wall_mode_name(o.wall.mode);
   summary["condition"] = dem::wall_condition_name(o.wall.condition);
   summary["width_ratio"] = o.wall.width_ratio;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/study/study.hpp"
 
@@ -68,13 +69,30 @@ std::string dt_label(double dt) {
 
 std::string inertial_label(const Case& wall, double I) {
   return "I = " + short_number(I) +
-         " (v = " + short_number(wall_speed_for_inertial_number(wall, I)) +
+         " (v = " + short_number(wall_velocity_for_inertial_number(wall, I)) +
          " m/s)";
+}
+
+// The --set lines of a wall speed at inertial number I; a case that gives
+// its speed as an inertial number gets the new one too, so that its record
+// stays consistent.
+std::vector<std::string> wall_speed_sets(const Case& wall, double I) {
+  std::vector<std::string> sets = {
+      "wall.velocity=" + number(wall_velocity_for_inertial_number(wall, I))};
+  if (wall.get_double("wall.inertial_number") > 0)
+    sets.push_back("wall.inertial_number=" + number(I));
+  return sets;
+}
+
+std::vector<std::string> with(std::vector<std::string> sets,
+                              std::string first) {
+  sets.insert(sets.begin(), std::move(first));
+  return sets;
 }
 
 double inertial_number_of(const Case& wall) {
   return wall.get_double("wall.velocity") /
-         wall_speed_for_inertial_number(wall, 1.0);
+         wall_velocity_for_inertial_number(wall, 1.0);
 }
 
 Knob numeric_knob(const Case& base, const std::string& model,
@@ -104,14 +122,6 @@ Case base_wall_case(const Case& c) {
   return w;
 }
 
-double wall_speed_for_inertial_number(const Case& wall, double I) {
-  const double d = wall.get_double("particles.size");
-  const double H0 =
-      static_cast<double>(wall.get_int("wall.height_particles")) * d;
-  const double g = wall.get_double("dem.gravity");
-  return I * H0 * std::sqrt(g * H0 / 2.0) / d;
-}
-
 std::vector<Knob> dem_knobs(const Case& wall) {
   std::vector<Knob> knobs;
   const std::string m = "dem";
@@ -128,10 +138,8 @@ std::vector<Knob> dem_knobs(const Case& wall) {
     Knob k{m, "wall speed (inertial number)", {}};
     for (double I : with_own({4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4},
                              inertial_number_of(wall), true))
-      k.settings.push_back(
-          make_setting(wall, m, k.name, inertial_label(wall, I),
-                       {"wall.velocity=" +
-                        number(wall_speed_for_inertial_number(wall, I))}));
+      k.settings.push_back(make_setting(
+          wall, m, k.name, inertial_label(wall, I), wall_speed_sets(wall, I)));
     knobs.push_back(std::move(k));
   }
   knobs.push_back(numeric_knob(
@@ -189,9 +197,7 @@ std::vector<Knob> dem_knobs(const Case& wall) {
       for (double I : {2e-3, inertial_number_of(wall), 5e-4})
         k.settings.push_back(make_setting(
             wall, m, k.name, dt_label(t) + ", I = " + short_number(I),
-            {"dem.dt=" + number(t),
-             "wall.velocity=" +
-                 number(wall_speed_for_inertial_number(wall, I))}));
+            with(wall_speed_sets(wall, I), "dem.dt=" + number(t))));
     knobs.push_back(std::move(k));
   }
   return knobs;

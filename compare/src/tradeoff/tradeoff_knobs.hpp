@@ -37,10 +37,6 @@ struct Knob {
 // snapshots (the tradeoff reads K alone, so it pays for K alone).
 Case base_wall_case(const Case& c);
 
-// The wall speed giving inertial number I on the nominal backfill
-// (H0 = wall.height_particles x d): I = (v / H0) d / sqrt(g H0 / 2).
-double wall_speed_for_inertial_number(const Case& wall, double I);
-
 std::vector<Knob> dem_knobs(const Case& wall);
 std::vector<Knob> dlo_knobs(const Case& dlo);
 // (surface points, fan lines) of the characteristics nets, coarse to fine.

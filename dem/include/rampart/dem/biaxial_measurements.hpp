@@ -69,6 +69,7 @@ struct BiaxialSummary {
   bool small_strain = false;  // the protocol that measures G0
   double volumetric_strain_final = 0;
   double inertial_number_max = 0;  // largest I over the rows
+  double shear_speed = 0;          // m/s, the platen's shearing speed
   double particle_size = 0;        // m; d, the mean particle size
   int particles = 0;
   long steps = 0;  // all World steps of the run

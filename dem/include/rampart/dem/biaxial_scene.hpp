@@ -61,6 +61,11 @@ struct BiaxialSceneOptions {
     // Shearing platen speed (m/s): 0 = the protocol's (0.005 strength,
     // 0.0005 small strain).
     double platen_velocity = 0.0;
+    // > 0: the shearing speed is set when shearing starts from this target
+    // inertial number on the confined sample (its height H0, d, and the
+    // confining pressure as the mean stress; inertial_number.hpp), and
+    // platen_velocity is only the estimate the step cap uses.
+    double inertial_number = 0.0;
     double axial_strain_limit = 0.15;       // strength protocol, (0, 0.5]
     double deviatoric_strain_limit = 2e-5;  // small strain: (e1 - e3) / 2
     double platen_friction = 0.4663;        // both platens, [0, 2]
@@ -194,6 +199,7 @@ class BiaxialScene {
   std::unique_ptr<World> world_;
   packing::ParticleList particles_;
   double d_ = 1.0, Wc_ = 0.0, H0_ = 0.0, W0_ = 0.0;
+  double shear_speed_ = 0.0;  // the platen's shearing speed, m/s
   double solid_area_ = 0.0;
   int rays_ = 0;
   BodyId base_ = kNoBody, left_ = kNoBody, right_ = kNoBody;

@@ -99,6 +99,7 @@ struct WallSummary {
   // quasi-static limit of Li (2020), eq 5.2: 1e-3.
   double inertial_number = 0.0;
   bool quasi_static = true;
+  double wall_speed = 0.0;  // m/s, the speed the wall moved at
   // Stop-when-settled: whether the rule ended the run, and where.
   bool settled = false;
   double settled_at_d_over_h = 0.0;
@@ -107,7 +108,7 @@ struct WallSummary {
 // The summary's part of summary.json: K_peak, d_over_H_at_peak,
 // K_critical, K_at_0.5pct (null when NaN), delta_mobilised_critical,
 // particle_size, H0, W, d_over_H_final, particles, steps, motion_steps,
-// seconds, ms_per_step, inertial_number, quasi_static. How the run
+// seconds, ms_per_step, inertial_number, quasi_static, wall_speed. How the run
 // stopped is stop_json's (wall_scene.hpp).
 void to_json(nlohmann::json& j, const WallSummary& s);
 

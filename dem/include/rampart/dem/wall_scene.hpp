@@ -56,6 +56,10 @@ struct WallSceneOptions {
     double width_ratio = 4.0;      // W / H; 4 passive, 1.5 active; >= 0.5
     double friction = 0.0;         // tan delta_w, [0, 1]
     double velocity = 0.006;       // m/s, (0, 0.1]; travel within max_steps
+    // > 0: the speed is set when the motion starts from this target
+    // inertial number on the deposited backfill (inertial_number.hpp; its
+    // H0 and d), and `velocity` is only the estimate the step cap uses.
+    double inertial_number = 0.0;
     double travel =
         0.25;  // fraction of W, [1e-5, 1]; 0.25 passive, 0.002 active
   } wall;
@@ -193,6 +197,7 @@ class WallScene {
   WallResult result_;
   double d_ = 1.0, W_ = 0.0, y_ref_ = 0.0, top_ = 0.0;
   double wall_half_width_ = 0.5, face0_ = 0.0, H0_ = 0.0;
+  double speed_ = 0.0;  // the wall's speed in the motion, m/s
   BodyId base_ = kNoBody, right_ = kNoBody, left_ = kNoBody;
   BodyId wall_ = kNoBody, pusher_ = kNoBody, edge_ = kNoBody;
   long motion_steps_ = 0;
