@@ -11,6 +11,7 @@ add_library(rampart_dem STATIC
   src/contact_collection.cpp
   src/blow_up_guard.cpp
   src/world.cpp
+  src/world_compact.cpp
   src/deposition.cpp
   src/ramps.cpp
   src/scene_options.cpp

@@ -43,11 +43,17 @@ constexpr double kRaySpan = 1.5;
 
 BiaxialResult BiaxialScene::run() {
   const Stopwatch clock;
-  RunStatus s = run_stages(
-      this, {&BiaxialScene::build, &BiaxialScene::deposit, &BiaxialScene::trim,
-             &BiaxialScene::ramp, &BiaxialScene::confine});
+  RunStatus s = run_stages<BiaxialScene>(this,
+                                         {{"build", &BiaxialScene::build},
+                                          {"deposit", &BiaxialScene::deposit},
+                                          {"trim", &BiaxialScene::trim},
+                                          {"ramp", &BiaxialScene::ramp},
+                                          {"confine", &BiaxialScene::confine}},
+                                         world_, &result_.stages);
   // A sample that never reached its confining stress is not sheared.
-  if (!s.failed() && s.kind != Termination::kStepLimit) s = shear();
+  if (!s.failed() && s.kind != Termination::kStepLimit)
+    s = run_stages<BiaxialScene>(this, {{"shear", &BiaxialScene::shear}},
+                                 world_, &result_.stages);
   seconds_ = clock.seconds();
   result_.status = s;
   if (world_) result_.final_hash = world_->state_hash();
@@ -139,6 +145,10 @@ RunStatus BiaxialScene::trim() {
 
 // --- ramp -------------------------------------------------------------------
 RunStatus BiaxialScene::ramp() {
+  // The settled sample made again in spatial order (World::compact): the
+  // fall left Box2D's contacts scattered in memory; the ramps that follow
+  // let the assembly rebuild its contact impulses.
+  if (options_.dem.compact) world_->compact(kCompactStripSizes * d_);
   RunStatus s;
   if (!in_situ()) {
     s = ramp_friction(world_.get(), options_.dem.deposition_friction,

@@ -46,7 +46,7 @@ void add_contact(const b2Contact* c, ContactRecorder* out) {
 void World::Impl::collect_contacts(ContactRecorder* out, BodyId only) const {
   out->begin_step(options.dt);
   if (only == kNoBody) {
-    for (const b2Contact* c = world.GetContactList(); c; c = c->GetNext())
+    for (const b2Contact* c = world->GetContactList(); c; c = c->GetNext())
       add_contact(c, out);
   } else {
     for (const b2ContactEdge* e = slot(only).body->GetContactList(); e;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rampart/dem/biaxial_scene.hpp"
+#include "rampart/dem/stage_cost.hpp"
 #include "rampart/dem/wall_scene.hpp"
 
 namespace rampart::dem {
@@ -43,8 +44,25 @@ void to_json(nlohmann::json& j, const WallSummary& s) {
        {"wall_speed", s.wall_speed}};
 }
 
+nlohmann::json stages_json(const std::vector<StageCost>& stages) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const StageCost& c : stages) {
+    const double particle_steps = static_cast<double>(c.steps) * c.particles;
+    all.push_back(
+        {{"stage", c.stage},
+         {"steps", c.steps},
+         {"seconds", c.seconds},
+         {"particles", c.particles},
+         {"us_per_particle_step",
+          particle_steps > 0 ? nlohmann::json(1e6 * c.seconds / particle_steps)
+                             : nlohmann::json()}});
+  }
+  return all;
+}
+
 void to_json(nlohmann::json& j, const WallResult& r) {
   j = r.summary;
+  j["stages"] = stages_json(r.stages);
   j["state_hash"] = std::to_string(r.final_hash);
   j["termination"] = termination_name(r.status.kind);
 }
@@ -133,6 +151,7 @@ void to_json(nlohmann::json& j, const BiaxialSummary& s) {
 
 void to_json(nlohmann::json& j, const BiaxialResult& r) {
   j = r.summary;
+  j["stages"] = stages_json(r.stages);
   j["state_hash"] = std::to_string(r.final_hash);
   j["termination"] = termination_name(r.status.kind);
 }

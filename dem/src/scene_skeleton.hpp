@@ -19,6 +19,7 @@
 #include "deposition.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
+#include "rampart/dem/stage_cost.hpp"
 #include "rampart/dem/world.hpp"
 #include "rampart/packing/packing.hpp"
 
@@ -27,6 +28,10 @@ namespace rampart::dem {
 // Deposition aims at the fill plus this many particle sizes, so that the
 // trim that follows leaves a level surface (particle sizes).
 inline constexpr double kTrimSizes = 1.5;
+// Width of the strips World::compact orders the particles in, in particle
+// sizes: a strip's particles touch their neighbours in the strip and the
+// two strips beside it.
+inline constexpr double kCompactStripSizes = 4.0;
 
 // --- running --------------------------------------------------------------
 
@@ -46,13 +51,32 @@ class Stopwatch {
 
 // Runs a scene's stages in order and stops after the first that fails
 // (RunStatus::failed: a blow-up or invalid input; a step limit is an
-// outcome, the next stage runs). Returns the last stage's status.
+// outcome, the next stage runs). Returns the last stage's status. Each
+// stage's steps, time and particles are appended to `log`; `world` is the
+// scene's world (null until the build stage makes it).
 template <typename Scene>
-RunStatus run_stages(Scene* scene,
-                     std::initializer_list<RunStatus (Scene::*)()> stages) {
+struct Stage {
+  const char* name;
+  RunStatus (Scene::*run)();
+};
+
+template <typename Scene>
+RunStatus run_stages(Scene* scene, std::initializer_list<Stage<Scene>> stages,
+                     const std::unique_ptr<World>& world,
+                     std::vector<StageCost>* log) {
   RunStatus s;
-  for (RunStatus (Scene::*stage)() : stages) {
-    s = (scene->*stage)();
+  for (const Stage<Scene>& stage : stages) {
+    const long steps0 = world ? world->step_count() : 0;
+    const Stopwatch clock;
+    s = (scene->*stage.run)();
+    StageCost cost;
+    cost.stage = stage.name;
+    cost.seconds = clock.seconds();
+    if (world) {
+      cost.steps = world->step_count() - steps0;
+      cost.particles = static_cast<int>(world->particle_bodies().size());
+    }
+    log->push_back(cost);
     if (s.failed()) break;
   }
   return s;

@@ -43,9 +43,14 @@ using namespace wall_detail;
 
 WallResult WallScene::run() {
   const Stopwatch clock;
-  const RunStatus s = run_stages(
-      this, {&WallScene::build, &WallScene::deposit, &WallScene::trim,
-             &WallScene::ramp_friction, &WallScene::move_wall});
+  const RunStatus s =
+      run_stages<WallScene>(this,
+                            {{"build", &WallScene::build},
+                             {"deposit", &WallScene::deposit},
+                             {"trim", &WallScene::trim},
+                             {"ramp", &WallScene::ramp_friction},
+                             {"motion", &WallScene::move_wall}},
+                            world_, &result_.stages);
   seconds_ = clock.seconds();
   result_.status = s;
   if (world_) result_.final_hash = world_->state_hash();
@@ -228,6 +233,10 @@ RunStatus WallScene::add_retaining_wall() {
 
 // --- ramp friction ----------------------------------------------------------
 RunStatus WallScene::ramp_friction() {
+  // The trimmed backfill made again in spatial order (World::compact): the
+  // fall left Box2D's contacts scattered in memory; the ramp that follows
+  // lets the assembly rebuild its contact impulses.
+  if (options_.dem.compact) world_->compact(kCompactStripSizes * d_);
   RunStatus s;
   if (in_situ()) {
     s = world_->run(static_cast<long>(options_.ramp.changes) *

@@ -39,9 +39,11 @@ BodyResult error(std::string message) { return {kNoBody, std::move(message)}; }
 }  // namespace
 
 World::Impl::Impl(const WorldOptions& o)
-    : options(checked(o)), world(b2Vec2(0.0f, -static_cast<float>(o.gravity))) {
-  world.SetAllowSleeping(options.allow_sleeping);
-  world.SetContinuousPhysics(options.continuous_physics);
+    : options(checked(o)),
+      world(std::make_unique<b2World>(
+          b2Vec2(0.0f, -static_cast<float>(o.gravity)))) {
+  world->SetAllowSleeping(options.allow_sleeping);
+  world->SetContinuousPhysics(options.continuous_physics);
 }
 
 const BodySlot& World::Impl::slot(BodyId id) const {
@@ -99,7 +101,7 @@ BodyResult World::add_particle(const packing::Particle& particle,
   def.position = to_b2(particle.position);
   def.angle = static_cast<float>(particle.angle);
   def.userData.pointer = static_cast<uintptr_t>(id) + 1;
-  b2Body* body = impl_->world.CreateBody(&def);
+  b2Body* body = impl_->world->CreateBody(&def);
 
   b2FixtureDef fd;
   fd.density = static_cast<float>(density);
@@ -145,7 +147,7 @@ BodyResult World::add_box(const BoxDef& box) {
   def.gravityScale = static_cast<float>(box.gravity_scale);
   def.allowSleep = box.allow_sleep;
   def.userData.pointer = static_cast<uintptr_t>(id) + 1;
-  b2Body* body = impl_->world.CreateBody(&def);
+  b2Body* body = impl_->world->CreateBody(&def);
   b2PolygonShape shape;
   shape.SetAsBox(static_cast<float>(box.half_width),
                  static_cast<float>(box.half_height));
@@ -179,7 +181,7 @@ BodyResult World::add_static_edge(Vec2 a, Vec2 b, double friction) {
   b2BodyDef def;
   def.type = b2_staticBody;
   def.userData.pointer = static_cast<uintptr_t>(id) + 1;
-  b2Body* body = impl_->world.CreateBody(&def);
+  b2Body* body = impl_->world->CreateBody(&def);
   b2EdgeShape edge;
   edge.SetTwoSided(to_b2(a), to_b2(b));
   // b2EdgeShape defaults to b2_polygonRadius (1 cm); the model's skin is
@@ -198,7 +200,7 @@ BodyResult World::add_static_edge(Vec2 a, Vec2 b, double friction) {
 
 void World::remove_body(BodyId body) {
   const BodySlot& s = impl_->slot(body);
-  impl_->world.DestroyBody(s.body);
+  impl_->world->DestroyBody(s.body);
   impl_->bodies[body].body = nullptr;
 }
 
@@ -236,14 +238,14 @@ void World::set_particle_friction(double friction) {
   for (const BodySlot& s : impl_->bodies)
     if (s.body && s.kind == BodyKind::kParticle)
       set_body_friction(s.body, static_cast<float>(friction));
-  for (b2Contact* c = impl_->world.GetContactList(); c; c = c->GetNext())
+  for (b2Contact* c = impl_->world->GetContactList(); c; c = c->GetNext())
     c->ResetFriction();
 }
 
 void World::set_gravity(double gravity) {
   assert(std::isfinite(gravity) && gravity >= 0.0);
   impl_->options.gravity = gravity;
-  impl_->world.SetGravity(b2Vec2(0.0f, -static_cast<float>(gravity)));
+  impl_->world->SetGravity(b2Vec2(0.0f, -static_cast<float>(gravity)));
 }
 
 double World::gravity() const { return impl_->options.gravity; }
@@ -254,7 +256,7 @@ void World::wake_all() {
 }
 
 void World::set_sleeping_allowed(bool allowed) {
-  impl_->world.SetAllowSleeping(allowed && impl_->options.allow_sleeping);
+  impl_->world->SetAllowSleeping(allowed && impl_->options.allow_sleeping);
 }
 
 void World::apply_force(BodyId body, Vec2 force, Vec2 point) {
@@ -286,8 +288,8 @@ RunStatus World::step() {
     return m.failure;
   };
   if (!m.check_state(false, &message)) return fail("before step ");
-  m.world.Step(static_cast<float>(m.options.dt), m.options.velocity_iterations,
-               m.options.position_iterations);
+  m.world->Step(static_cast<float>(m.options.dt), m.options.velocity_iterations,
+                m.options.position_iterations);
   if (!m.check_state(true, &message)) {
     RunStatus s = fail("step ");
     s.steps = 1;
@@ -443,7 +445,7 @@ std::optional<RayHit> World::ray_cast(Vec2 from, Vec2 to,
   const b2Vec2 p1 = to_b2(from), p2 = to_b2(to);
   if (!(b2DistanceSquared(p1, p2) > 0.0f)) return std::nullopt;
   ClosestHit cb(&impl_->bodies, target == RayTarget::kParticlesOnly);
-  impl_->world.RayCast(&cb, p1, p2);
+  impl_->world->RayCast(&cb, p1, p2);
   return cb.hit;
 }
 
@@ -469,6 +471,20 @@ std::vector<FixtureContact> World::fixture_contacts(BodyId a, BodyId b) const {
       fc.normal_force += m->points[i].normalImpulse / impl_->options.dt;
     out.push_back(fc);
   }
+  return out;
+}
+
+World::StepProfile World::last_step_profile() const {
+  const b2Profile& p = impl_->world->GetProfile();
+  StepProfile out;
+  out.step = p.step;
+  out.collide = p.collide;
+  out.solve = p.solve;
+  out.solve_init = p.solveInit;
+  out.solve_velocity = p.solveVelocity;
+  out.solve_position = p.solvePosition;
+  out.broadphase = p.broadphase;
+  out.engine_contacts = impl_->world->GetContactCount();
   return out;
 }
 

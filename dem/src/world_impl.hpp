@@ -4,6 +4,7 @@
 
 #include <box2d/box2d.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,8 @@ struct World::Impl {
   mutable ContactRecorder recorder;
   mutable long recorder_step = -1;  // the step `recorder` describes
   mutable ContactRecorder body_recorder;
-  b2World world;
+  // Behind a pointer so that compact() can replace it with a fresh one.
+  std::unique_ptr<b2World> world;
   std::vector<BodySlot> bodies;
   long steps = 0;
   bool failed = false;

@@ -5,8 +5,10 @@
 // tolerance says why it is what it is.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "test_scenes.hpp"
 
@@ -233,6 +235,64 @@ TEST(BlowUpGuard, AbsurdVelocityAndRunawayEnergy) {
         << r.message;
     std::printf("[ info ] %s\n", r.message.c_str());
   }
+}
+
+// compact() makes Box2D's world again: every body's state survives bit
+// for bit (the state hash reads positions, angles and velocities as float
+// bits), with its kind, mass, inertia, fixtures and friction; the settled
+// pile then goes on as before but for the one step without warm-started
+// impulses, which moves nothing by more than a few Box2D slops.
+TEST(Compact, TheWorldMadeAgainKeepsEveryBodyAndSettlesAsBefore) {
+  World world(options_with_gravity(9.81));
+  const DepositionSummary s =
+      deposit(dodecagons(40, 3), small_deposition(3), &world);
+  ASSERT_FALSE(s.status.failed()) << s.status.message;
+  ASSERT_FALSE(world.run(60).failed());
+  World twin(options_with_gravity(9.81));
+  ASSERT_FALSE(
+      deposit(dodecagons(40, 3), small_deposition(3), &twin).status.failed());
+  ASSERT_FALSE(twin.run(60).failed());
+  ASSERT_EQ(world.state_hash(), twin.state_hash());  // deterministic twins
+
+  struct Body {
+    BodyKind kind;
+    double mass, inertia;
+    int fixtures;
+  };
+  std::vector<Body> before;
+  for (BodyId id = 0; id < world.body_count(); ++id)
+    if (world.exists(id))
+      before.push_back({world.kind(id), world.mass(id), world.inertia(id),
+                        world.fixture_count(id)});
+  const double ke = world.kinetic_energy();
+  world.compact(4.0);
+  EXPECT_EQ(world.state_hash(), twin.state_hash());
+  EXPECT_EQ(world.kinetic_energy(), ke);
+  std::size_t k = 0;
+  for (BodyId id = 0; id < world.body_count(); ++id) {
+    if (!world.exists(id)) continue;
+    ASSERT_LT(k, before.size());
+    EXPECT_EQ(world.kind(id), before[k].kind);
+    EXPECT_EQ(world.mass(id), before[k].mass);
+    EXPECT_EQ(world.inertia(id), before[k].inertia);
+    EXPECT_EQ(world.fixture_count(id), before[k].fixtures);
+    ++k;
+  }
+  EXPECT_EQ(k, before.size());
+  // Friction survives: the contacts the next step makes mix the same
+  // fixture frictions (Box2D's sqrt(f1 f2)) as the twin's.
+  ASSERT_FALSE(world.run(120).failed());
+  ASSERT_FALSE(twin.run(120).failed());
+  double worst = 0;
+  for (BodyId id : world.particle_bodies()) {
+    const Vec2 a = world.position(id), b = twin.position(id);
+    worst = std::max(worst, std::hypot(a.x - b.x, a.y - b.y));
+  }
+  // Box2D's linear slop is 0.005 m: a pile that settled does not move by
+  // more than a few of them when its impulses are rebuilt.
+  EXPECT_LT(worst, 0.02) << "largest displacement against the twin";
+  EXPECT_FALSE(world.contacts().pairs().empty());
+  std::printf("[ info ] largest displacement against the twin %.2g m\n", worst);
 }
 
 std::uint64_t deposition_hash(std::uint64_t seed, bool recording = true) {

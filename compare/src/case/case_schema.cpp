@@ -136,6 +136,7 @@ std::vector<FieldSpec> build_schema() {
     integer("dem.position_iterations", 3, in(1, 1000), "-; Box2D position iterations per step"),
     real("dem.gravity", 0.1, range(open(0), closed(100)), "m/s2; deposition gravity"),
     real("dem.deposition_friction", 0.1, in(0, 1), "-; inter-particle friction while depositing"),
+    boolean("dem.compact", true, "re-make Box2D's world in spatial order once the fall is over (the same assembly, faster to step: docs/benchmarks.md); false steps it as it fell, as runs before this option did"),
 
     text("wall.mode", "passive", one_of({"passive", "active"}), "wall moves into (passive) or away from (active) the backfill"),
     text("wall.condition", "B", one_of({"A", "B"}), "wall boundary condition"),

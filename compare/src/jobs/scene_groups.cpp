@@ -28,6 +28,7 @@ void read_scene_groups(const Case& c, dem::SceneParticles* p,
   dem->position_iterations = int_field(c, "dem.position_iterations");
   dem->gravity = c.get_double("dem.gravity");
   dem->deposition_friction = c.get_double("dem.deposition_friction");
+  dem->compact = c.get_bool("dem.compact");
 }
 
 ProgressLine::ProgressLine(std::string scene)

@@ -41,6 +41,7 @@
 #include "rampart/dem/biaxial_measurements.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
+#include "rampart/dem/stage_cost.hpp"
 #include "rampart/dem/world.hpp"
 #include "rampart/packing/packing.hpp"
 
@@ -127,6 +128,7 @@ struct BiaxialResult {
   std::vector<BiaxialRow> rows;  // shearing; row 0 = the confined state
   BiaxialSummary summary;
   std::uint64_t final_hash = 0;
+  std::vector<StageCost> stages;  // build, deposit, trim, ramp, confine, shear
 };
 
 // A result's part of summary.json: the summary's fields, state_hash (a

@@ -41,6 +41,10 @@ struct SceneDem {
   double gravity = 0.1;                // m/s2 during deposition, > 0
   double deposition_friction = 0.1;    // [0, 2]
   long deposition_max_steps = 200000;  // settle step limit
+  // World::compact once the fall is over (before the friction or gravity
+  // ramp): the same assembly, faster to step; false steps the world as it
+  // fell, which is what every run did before compaction existed.
+  bool compact = true;
 };
 
 // The caps on a scene's motion (the wall's travel, the biaxial's

@@ -30,6 +30,7 @@
 #include "rampart/base/invalid.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
+#include "rampart/dem/stage_cost.hpp"
 #include "rampart/dem/wall_measurements.hpp"
 #include "rampart/dem/world.hpp"
 #include "rampart/packing/packing.hpp"
@@ -136,7 +137,8 @@ struct WallResult {
   std::vector<WallRow> rows;
   std::vector<WallSnapshot> snapshots;
   WallSummary summary;
-  std::uint64_t final_hash = 0;  // World::state_hash() at the end
+  std::uint64_t final_hash = 0;   // World::state_hash() at the end
+  std::vector<StageCost> stages;  // build, deposit, trim, ramp, motion
 };
 
 // A result's part of summary.json: the summary's fields, state_hash (a

@@ -70,6 +70,21 @@ class World {
   void set_recording(bool on);
   bool recording() const;
 
+  // Makes Box2D's world again with the same bodies (ids, kinds, fixtures,
+  // frictions, masses, poses, velocities; every body awake) and settings:
+  // first every other body in id order, then the particles in vertical
+  // strips `strip_width` m wide, left to right, bottom to top in each. A
+  // world whose particles fell into place keeps its contacts wherever
+  // the fall's churn left them in memory, and stepping it chases
+  // pointers across all of them; made again, bodies, fixtures and (from
+  // the next step) contacts sit in memory in the order the solver walks
+  // the assembly (docs/benchmarks.md measures what it saves). The next
+  // step starts without warm-started impulses (Box2D's solver then
+  // builds them from zero, as for any new contact), so a scene compacts
+  // before a stage that lets the assembly settle. Contact records are
+  // rebuilt on demand.
+  void compact(double strip_width);
+
   // --- stepping ------------------------------------------------------
   // One step, or `steps` steps stopping at the first blow-up. After a
   // blow-up the world refuses to step and returns the same status.
@@ -119,6 +134,16 @@ class World {
   // Box2D contacts touching between two bodies, for tests (friction
   // actually used by the solver, fixture splitting).
   std::vector<FixtureContact> fixture_contacts(BodyId a, BodyId b) const;
+
+  // Where the last step's time went inside Box2D (its own b2Profile, ms)
+  // and how many fixture-pair contacts it kept (every pair of fixtures
+  // whose enlarged AABBs overlap, touching or not): for benchmarks.
+  struct StepProfile {
+    double step = 0, collide = 0, solve = 0, solve_init = 0, solve_velocity = 0,
+           solve_position = 0, broadphase = 0;
+    int engine_contacts = 0;
+  };
+  StepProfile last_step_profile() const;
 
   // 64-bit FNV-1a hash of every existing body's id, position, angle and
   // linear and angular velocity (float bit patterns, id order).
