@@ -235,6 +235,22 @@ TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_GT(s["K_peak"].get<double>(),
             1.0);  // passive: above at-rest and Rankine-active values
+  // The stages' steps are the run's steps, their times within its time,
+  // in the scene's order.
+  {
+    long steps = 0;
+    double seconds = 0;
+    std::string order;
+    for (const auto& st : s["stages"]) {
+      steps += st["steps"].get<long>();
+      seconds += st["seconds"].get<double>();
+      order += st["stage"].get<std::string>() + " ";
+    }
+    EXPECT_EQ(order, "build deposit trim ramp motion ");
+    EXPECT_EQ(steps, s["steps"].get<long>());
+    EXPECT_LE(seconds, s["seconds"].get<double>() + 1e-9);
+    EXPECT_EQ(s["stages"].back()["steps"], s["motion_steps"]);
+  }
   // A backfill of 6 particle sizes warns so, with its height; --strict
   // on the same case is exit 4 with every output written.
   ASSERT_TRUE(s["warnings"].is_array());
@@ -325,6 +341,17 @@ TEST(Cli, DemBiaxialRunsTheQuickCaseAndRejectsBadInput) {
   EXPECT_LT(s["phi_peak_deg"].get<double>(), 60.0);
   EXPECT_LT(s["inertial_number_max"].get<double>(), 1e-3);
   EXPECT_TRUE(s["G0"].is_null());  // strength protocol
+  {
+    long steps = 0;
+    std::string order;
+    for (const auto& st : s["stages"]) {
+      steps += st["steps"].get<long>();
+      order += st["stage"].get<std::string>() + " ";
+    }
+    EXPECT_EQ(order, "build deposit trim ramp confine shear ");
+    EXPECT_EQ(steps, s["steps"].get<long>());
+    EXPECT_EQ(s["stages"].back()["steps"], s["shear_steps"]);
+  }
   // Its warnings say exactly whether the detector certified critical state.
   bool uncertified = false;
   for (const auto& w : s["warnings"])
