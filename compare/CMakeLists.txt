@@ -90,6 +90,7 @@ add_library(rampart_cli STATIC
   src/cli/dem_biaxial_command.cpp
   src/cli/dem_biaxial_study_command.cpp
   src/cli/theory_command.cpp
+  src/cli/case_keys_command.cpp
   src/cli/dlo_wall_command.cpp
   src/cli/dlo_blocks_command.cpp
   src/cli/dlo_footing_command.cpp

@@ -26,6 +26,8 @@ std::vector<Command> add_commands(CLI::App& app) {
   commands.push_back(add_dem_biaxial_command(*dem));
   commands.push_back(add_biaxial_study_command(*dem));
   commands.push_back(add_theory_command(app));
+  CLI::App* case_group = add_group(app, "case", "case files");
+  commands.push_back(add_case_keys_command(*case_group));
   CLI::App* dlo = add_group(
       app, "dlo", "limit analysis by discontinuity layout optimisation");
   commands.push_back(add_dlo_wall_command(*dlo));

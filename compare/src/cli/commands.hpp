@@ -18,6 +18,7 @@ Command add_dem_wall_command(CLI::App& dem);
 Command add_dem_biaxial_command(CLI::App& dem);
 Command add_biaxial_study_command(CLI::App& dem);
 Command add_theory_command(CLI::App& app);
+Command add_case_keys_command(CLI::App& case_group);
 Command add_dlo_wall_command(CLI::App& dlo);
 Command add_dlo_blocks_command(CLI::App& dlo);
 Command add_dlo_footing_command(CLI::App& dlo);

@@ -1,0 +1,111 @@
+// rampart case keys [PREFIX] [--json]: every case key the schema knows,
+// with its type, default, unit, rule and description, as a table or as
+// JSON; PREFIX keeps the keys that start with it ("wall", "dem.dt").
+// Writes no files. The schema (rampart/compare/case/case_schema.hpp) is
+// the one source: the loader, the resolved case and this listing all read
+// it.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "cli/commands.hpp"
+#include "rampart/compare/case/case_schema.hpp"
+#include "rampart/compare/core/output.hpp"
+
+namespace rampart::cli {
+namespace {
+
+namespace rc = rampart::compare;
+
+struct KeysArgs {
+  std::string prefix;
+  bool json = false;
+};
+
+// A field's doc reads "unit; description" ("m/s; wall speed", "-; ..."
+// for a pure number) or is a description alone.
+struct DocParts {
+  std::string unit;
+  std::string description;
+};
+
+DocParts split_doc(std::string_view doc) {
+  // A unit alone ("kg/m3", "Pa"): one short word.
+  if (doc.size() <= 16 && doc.find(' ') == std::string_view::npos)
+    return {std::string(doc), ""};
+  const std::size_t cut = doc.find("; ");
+  // A unit is a few characters ("m/s", "kN/m", "particle sizes"); a
+  // longer head is a sentence with a semicolon in it.
+  if (cut == std::string_view::npos || cut > 16) return {"", std::string(doc)};
+  return {std::string(doc.substr(0, cut)), std::string(doc.substr(cut + 2))};
+}
+
+const char* type_name(rc::FieldType t) {
+  switch (t) {
+    case rc::FieldType::kBool:
+      return "bool";
+    case rc::FieldType::kInt:
+      return "integer";
+    case rc::FieldType::kDouble:
+      return "number";
+    case rc::FieldType::kString:
+      return "string";
+    case rc::FieldType::kDoubles:
+      return "list of numbers";
+  }
+  return "";
+}
+
+bool selected(const rc::FieldSpec& f, const std::string& prefix) {
+  return std::string_view(f.key).substr(0, prefix.size()) == prefix;
+}
+
+void run_keys(const KeysArgs& a) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const rc::FieldSpec& f : rc::case_schema()) {
+    if (!selected(f, a.prefix)) continue;
+    const DocParts doc = split_doc(f.doc);
+    const std::string rule = f.rule.describe();
+    all.push_back({{"key", std::string(f.key)},
+                   {"type", type_name(f.type())},
+                   {"default", rc::to_toml_literal(f.default_value)},
+                   {"unit", doc.unit},
+                   {"rule", rule},
+                   {"description", doc.description}});
+  }
+  if (all.empty())
+    throw compare::InputError(
+        "PREFIX = '" + a.prefix + "': no case key starts with it", "PREFIX");
+  if (a.json) {
+    std::cout << all.dump(2) << "\n";
+    return;
+  }
+  for (const nlohmann::json& k : all) {
+    auto text = [&k](const char* field) -> const std::string& {
+      return k[field].get_ref<const std::string&>();
+    };
+    std::printf("%s  (%s, default %s%s%s)\n", text("key").c_str(),
+                text("type").c_str(), text("default").c_str(),
+                text("unit").empty() ? "" : ", unit ", text("unit").c_str());
+    for (const char* line : {"rule", "description"})
+      if (!text(line).empty()) std::printf("    %s\n", text(line).c_str());
+  }
+}
+
+}  // namespace
+
+Command add_case_keys_command(CLI::App& parent) {
+  auto a = std::make_shared<KeysArgs>();
+  CLI::App* keys = parent.add_subcommand(
+      "keys",
+      "every case key with its type, default, unit, rule and description");
+  keys->add_option("PREFIX", a->prefix,
+                   "only the keys that start with it, e.g. wall or dem.dt");
+  keys->add_flag("--json", a->json, "print JSON instead of a listing");
+  return {keys, [] { return std::nullopt; }, [a] { run_keys(*a); }, {}};
+}
+
+}  // namespace rampart::cli
