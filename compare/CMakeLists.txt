@@ -28,6 +28,7 @@ add_library(rampart_compare STATIC
   src/core/out_dir_check.cpp
   src/core/output.cpp
   src/core/scene_plan.cpp
+  src/core/run_time_model.cpp
   src/core/statistics.cpp
   src/core/warnings.cpp
   src/core/worker_pool.cpp

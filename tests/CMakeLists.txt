@@ -44,6 +44,7 @@ rampart_test(test_compare compare
   compare/test_warnings.cpp
   compare/test_inertial_rates.cpp
   compare/test_case_keys.cpp
+  compare/test_run_time_model.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"

@@ -12,6 +12,7 @@
 #include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
+#include "rampart/compare/core/run_time_model.hpp"
 #include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/figures/biaxial_curves.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
@@ -107,6 +108,42 @@ dem::BiaxialSceneOptions dem_biaxial_options(const Case& c) {
   return o;
 }
 
+namespace {
+
+// Confinement's steps per particle size of sample height: the median of
+// the calibration runs (25 to 47; docs/benchmarks.md, "Run-time model").
+constexpr double kConfineStepsPerSize = 40.0;
+
+// The run-time model's stages of a strength or small-strain test
+// (core/run_time_model.hpp).
+RunTimeEstimate biaxial_run_time(const Case& c,
+                                 const dem::BiaxialSceneOptions& o,
+                                 double particles, double shear_steps) {
+  const std::string shape = c.get_string("particles.shape");
+  const bool in_situ =
+      shape == "voronoi" && c.get_string("packing.method") == "in_situ";
+  const double d = 0.5 * (c.get_double("particles.size") +
+                          c.get_double("particles.size_max"));
+  const double Wc = o.biaxial.width_particles * d;
+  RunTimeEstimate e;
+  if (!in_situ)
+    e.stages.push_back(
+        {"deposit", deposition_steps(particles, d, Wc, o.dem.gravity, o.dem.dt),
+         particles, us_per_particle_step(shape, true)});
+  const double settled = us_per_particle_step(shape, false);
+  const double ramp = static_cast<double>(o.ramp.changes) *
+                      static_cast<double>(o.ramp.steps_between);
+  e.stages.push_back({"ramp", in_situ ? ramp : 2 * ramp, particles, settled});
+  e.stages.push_back({"confine",
+                      kConfineStepsPerSize * 2.0 * o.biaxial.width_particles +
+                          static_cast<double>(o.biaxial.confinement_hold),
+                      particles, settled});
+  e.stages.push_back({"shear", shear_steps, particles, settled});
+  return e;
+}
+
+}  // namespace
+
 ScenePlan plan_dem_biaxial_job(const Case& c) {
   const dem::BiaxialSceneOptions o = dem_biaxial_options(c);
   ScenePlan plan;
@@ -129,12 +166,17 @@ ScenePlan plan_dem_biaxial_job(const Case& c) {
   plan.add_cost("confinement_steps_max",
                 static_cast<double>(o.biaxial.confinement_max_steps), "steps",
                 "the cap on reaching the confining pressure");
+  const RunTimeEstimate t = biaxial_run_time(c, o, particles, steps);
+  plan.add_cost("predicted_seconds", t.seconds(), "s",
+                t.text() +
+                    " by the run-time model of docs/benchmarks.md (this "
+                    "machine's costs per particle-step)");
   return plan;
 }
 
 nlohmann::json run_dem_biaxial_job(const Case& c,
                                    const std::filesystem::path& dir) {
-  (void)plan_dem_biaxial_job(c);  // every check before the first step
+  const ScenePlan plan = plan_dem_biaxial_job(c);  // every check first
   const dem::BiaxialSceneOptions o = dem_biaxial_options(c);
   // Before computing: the folder's earlier results stop counting now.
   prepare_output_dir(dir);
@@ -142,6 +184,7 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   dem::BiaxialScene scene(o,
                           biaxial_backfill_from_case(c, o, &backfill_summary));
   print_loading_rate(c, "biaxial");
+  print_predicted_time(plan, "biaxial");
   ProgressLine progress("biaxial");
   scene.set_progress([&progress](const dem::BiaxialRow& row, double f) {
     if (row.step == 0) progress.start();

@@ -14,6 +14,7 @@
 #include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
+#include "rampart/compare/core/run_time_model.hpp"
 #include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 #include "rampart/theory/earth_pressure.hpp"
@@ -122,6 +123,33 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   return o;
 }
 
+namespace {
+
+// The run-time model's stages of a wall run (core/run_time_model.hpp).
+RunTimeEstimate wall_run_time(const Case& c, const dem::WallSceneOptions& o,
+                              double particles, double motion_steps) {
+  const std::string shape = c.get_string("particles.shape");
+  const bool in_situ =
+      shape == "voronoi" && c.get_string("packing.method") == "in_situ";
+  const double d = 0.5 * (c.get_double("particles.size") +
+                          c.get_double("particles.size_max"));
+  const double W = o.wall.width_ratio * o.wall.height_particles * d;
+  RunTimeEstimate e;
+  if (!in_situ)
+    e.stages.push_back(
+        {"deposit", deposition_steps(particles, d, W, o.dem.gravity, o.dem.dt),
+         particles, us_per_particle_step(shape, true)});
+  const double settled = us_per_particle_step(shape, false);
+  e.stages.push_back({"ramp",
+                      static_cast<double>(o.ramp.changes) *
+                          static_cast<double>(o.ramp.steps_between),
+                      particles, settled});
+  e.stages.push_back({"motion", motion_steps, particles, settled});
+  return e;
+}
+
+}  // namespace
+
 ScenePlan plan_dem_wall_job(const Case& c) {
   const dem::WallSceneOptions o = dem_wall_options(c);
   ScenePlan plan;
@@ -146,18 +174,24 @@ ScenePlan plan_dem_wall_job(const Case& c) {
                 "the settling cap, dem.deposition_max_steps (none in situ)");
   plan.add_cost("snapshots", static_cast<double>(o.output.snapshots.size()),
                 "copies of the assembly", "output.snapshots");
+  const RunTimeEstimate t = wall_run_time(c, o, particles, steps);
+  plan.add_cost("predicted_seconds", t.seconds(), "s",
+                t.text() +
+                    " by the run-time model of docs/benchmarks.md (this "
+                    "machine's costs per particle-step)");
   return plan;
 }
 
 nlohmann::json run_dem_wall_job(const Case& c,
                                 const std::filesystem::path& dir) {
-  (void)plan_dem_wall_job(c);  // every check before the first step
+  const ScenePlan plan = plan_dem_wall_job(c);  // every check first
   const dem::WallSceneOptions o = dem_wall_options(c);
   // Before computing: the folder's earlier results stop counting now.
   prepare_output_dir(dir);
   nlohmann::json backfill_summary;
   dem::WallScene scene(o, wall_backfill_from_case(c, o, &backfill_summary));
   print_loading_rate(c, "wall");
+  print_predicted_time(plan, "wall");
   ProgressLine progress("wall");
   scene.set_progress([&progress](const dem::WallRow& row, double f) {
     if (row.step == 0) progress.start();
