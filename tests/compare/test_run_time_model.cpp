@@ -39,12 +39,15 @@ TEST(RunTimeModel, ThePlansPredictionIsItsStagesSum) {
   const double d = 1.0, W = 4 * 8 * d;
   const double expected = 1e-6 * n *
                           (deposition_steps(n, d, W, 0.1, 0.0166667) *
-                               us_per_particle_step("dodecagon", true) +
+                               us_per_particle_step("dodecagon", true, n) +
                            (300 + plan.cost_of("motion_steps")) *
-                               us_per_particle_step("dodecagon", false));
+                               us_per_particle_step("dodecagon", false, n));
   EXPECT_NEAR(predicted, expected, 1e-9 * expected);
-  EXPECT_GT(us_per_particle_step("dodecagon", false),
-            us_per_particle_step("disc", false));
+  EXPECT_GT(us_per_particle_step("dodecagon", false, n),
+            us_per_particle_step("disc", false, n));
+  // Growing with the assembly (Box2D's per-step island build).
+  EXPECT_GT(us_per_particle_step("dodecagon", false, 4000),
+            us_per_particle_step("dodecagon", false, 1000));
 }
 
 // A quick wall: the plan's motion steps are the run's within 6 %, its

@@ -1,5 +1,6 @@
 #include "rampart/compare/core/run_time_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -21,16 +22,24 @@ constexpr double kDropFill = 0.4;
 
 struct ShapeCost {
   std::string_view shape;
-  double falling;  // µs per particle-step while depositing
-  double settled;  // µs per particle-step once compacted and loaded
+  double falling;   // µs per particle-step while depositing, at 1000
+  double settled;   // µs per particle-step compacted and loaded, at 1000
+  double exponent;  // the cost grows as particles^exponent
 };
 
-// Medians over the calibration runs (bench/stage_costs.sh on this machine:
-// docs/benchmarks.md, "Run-time model").
+// Fitted to the calibration runs (bench/stage_costs.sh on this machine:
+// docs/benchmarks.md, "Run-time model"); the exponents are near bench_dem's
+// growth of a compacted bed (Box2D's island build and solver set-up,
+// docs/benchmarks.md "DEM engine"), a little less in the scenes.
+// clang-format off
 constexpr ShapeCost kCosts[] = {
-    {"disc", 0.97, 1.06},  {"dodecagon", 3.0, 2.3}, {"ngon", 3.0, 2.3},
-    {"hexagon", 1.2, 1.4}, {"voronoi", 1.1, 1.5},
+    {"disc",      0.97, 1.06, 0.10},
+    {"dodecagon", 2.3,  2.45, 0.15},
+    {"ngon",      2.3,  2.45, 0.15},
+    {"hexagon",   1.35, 1.6,  0.15},
+    {"voronoi",   1.3,  1.75, 0.15},
 };
+// clang-format on
 
 }  // namespace
 
@@ -65,10 +74,13 @@ void print_predicted_time(const ScenePlan& plan, const std::string& scene) {
                    c.how.c_str());
 }
 
-double us_per_particle_step(std::string_view shape, bool falling) {
+double us_per_particle_step(std::string_view shape, bool falling,
+                            double particles) {
+  const ShapeCost* cost = &kCosts[1];
   for (const ShapeCost& c : kCosts)
-    if (c.shape == shape) return falling ? c.falling : c.settled;
-  return falling ? kCosts[1].falling : kCosts[1].settled;
+    if (c.shape == shape) cost = &c;
+  const double at_1000 = falling ? cost->falling : cost->settled;
+  return at_1000 * std::pow(std::max(particles, 1.0) / 1000.0, cost->exponent);
 }
 
 double deposition_steps(double particles, double d, double width,

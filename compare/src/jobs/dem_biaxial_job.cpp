@@ -129,8 +129,8 @@ RunTimeEstimate biaxial_run_time(const Case& c,
   if (!in_situ)
     e.stages.push_back(
         {"deposit", deposition_steps(particles, d, Wc, o.dem.gravity, o.dem.dt),
-         particles, us_per_particle_step(shape, true)});
-  const double settled = us_per_particle_step(shape, false);
+         particles, us_per_particle_step(shape, true, particles)});
+  const double settled = us_per_particle_step(shape, false, particles);
   const double ramp = static_cast<double>(o.ramp.changes) *
                       static_cast<double>(o.ramp.steps_between);
   e.stages.push_back({"ramp", in_situ ? ramp : 2 * ramp, particles, settled});

@@ -138,8 +138,8 @@ RunTimeEstimate wall_run_time(const Case& c, const dem::WallSceneOptions& o,
   if (!in_situ)
     e.stages.push_back(
         {"deposit", deposition_steps(particles, d, W, o.dem.gravity, o.dem.dt),
-         particles, us_per_particle_step(shape, true)});
-  const double settled = us_per_particle_step(shape, false);
+         particles, us_per_particle_step(shape, true, particles)});
+  const double settled = us_per_particle_step(shape, false, particles);
   e.stages.push_back({"ramp",
                       static_cast<double>(o.ramp.changes) *
                           static_cast<double>(o.ramp.steps_between),

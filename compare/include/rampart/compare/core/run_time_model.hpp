@@ -49,9 +49,10 @@ struct RunTimeEstimate {
 void print_predicted_time(const ScenePlan& plan, const std::string& scene);
 
 // The measured cost (µs) of one particle-step of `shape` ("disc",
-// "dodecagon", "hexagon", "ngon", "voronoi") in a stage: the fall
-// (`falling`) or a settled, compacted assembly.
-double us_per_particle_step(std::string_view shape, bool falling);
+// "dodecagon", "hexagon", "ngon", "voronoi") in a stage of an assembly of
+// `particles`: the fall (`falling`) or a settled, compacted assembly.
+double us_per_particle_step(std::string_view shape, bool falling,
+                            double particles);
 
 // The steps of a deposition of `particles` of size d into a container
 // `width` wide under `gravity` at time step dt: the free fall from the top
