@@ -7,7 +7,8 @@
 // overrides, the scene's checks, the output folder's usability, the plan.
 // `theory`, which has no dry run, is parsed only: its body is the
 // computation (characteristics nets of a few hundred milliseconds), and
-// its options are CLI11's checked ranges.
+// its options are CLI11's checked ranges. `case keys`, which has no dry
+// run either, is parsed only too (its body prints the schema).
 #include <unistd.h>
 
 #include <cstdint>
@@ -50,7 +51,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
   if (!in_scratch) rampart::fuzz::finding(kTarget, "no scratch folder");
   std::vector<std::string> args =
       split_arguments(rampart::fuzz::as_text(data, size));
-  if (args.size() < 2 || args[1] != "theory") args.emplace_back("--dry-run");
+  if (args.size() < 2 || (args[1] != "theory" && args[1] != "case"))
+    args.emplace_back("--dry-run");
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   Cli cli;
