@@ -27,17 +27,18 @@ struct ShapeCost {
   double exponent;  // the cost grows as particles^exponent
 };
 
-// Fitted to the calibration runs (bench/stage_costs.sh on this machine:
-// docs/benchmarks.md, "Run-time model"); the exponents are near bench_dem's
-// growth of a compacted bed (Box2D's island build and solver set-up,
-// docs/benchmarks.md "DEM engine"), a little less in the scenes.
+// The medians of cost / (particles / 1000)^exponent over the calibration
+// runs' stages (bench/stage_costs.sh on this machine, 131 to 1974
+// particles: docs/benchmarks.md, "Run-time model"); the exponents are near
+// bench_dem's growth of a compacted bed (Box2D's island build and solver
+// set-up, docs/benchmarks.md "DEM engine"), a little less in the scenes.
 // clang-format off
 constexpr ShapeCost kCosts[] = {
-    {"disc",      0.97, 1.06, 0.10},
-    {"dodecagon", 2.3,  2.45, 0.15},
-    {"ngon",      2.3,  2.45, 0.15},
-    {"hexagon",   1.35, 1.6,  0.15},
-    {"voronoi",   1.3,  1.75, 0.15},
+    {"disc",      0.94, 1.10, 0.10},
+    {"dodecagon", 2.47, 2.55, 0.15},
+    {"ngon",      2.47, 2.55, 0.15},
+    {"hexagon",   1.38, 1.53, 0.15},
+    {"voronoi",   1.17, 1.73, 0.15},
 };
 // clang-format on
 
