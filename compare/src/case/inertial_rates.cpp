@@ -10,12 +10,6 @@
 namespace rampart::compare {
 namespace {
 
-// The nominal particle size: the mid-size of a uniform size range.
-double nominal_size(const Case& c) {
-  return 0.5 *
-         (c.get_double("particles.size") + c.get_double("particles.size_max"));
-}
-
 std::string text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -66,15 +60,20 @@ void apply_one(Case& c, const std::set<std::string>& from_file,
 
 }  // namespace
 
+double nominal_particle_size(const Case& c) {
+  return 0.5 *
+         (c.get_double("particles.size") + c.get_double("particles.size_max"));
+}
+
 double wall_velocity_for_inertial_number(const Case& c, double I) {
-  const double d = nominal_size(c);
+  const double d = nominal_particle_size(c);
   const double H0 = static_cast<double>(c.get_int("wall.height_particles")) * d;
   const double g = c.get_double("dem.gravity");
   return dem::wall_speed_for_inertial_number(I, H0, d, g);
 }
 
 double platen_velocity_for_inertial_number(const Case& c, double I) {
-  const double d = nominal_size(c);
+  const double d = nominal_particle_size(c);
   const double H =
       2.0 * static_cast<double>(c.get_int("biaxial.width_particles")) * d;
   const double p = c.get_double("biaxial.confining_pressure");

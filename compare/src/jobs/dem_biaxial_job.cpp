@@ -120,10 +120,8 @@ RunTimeEstimate biaxial_run_time(const Case& c,
                                  const dem::BiaxialSceneOptions& o,
                                  double particles, double shear_steps) {
   const std::string shape = c.get_string("particles.shape");
-  const bool in_situ =
-      shape == "voronoi" && c.get_string("packing.method") == "in_situ";
-  const double d = 0.5 * (c.get_double("particles.size") +
-                          c.get_double("particles.size_max"));
+  const bool in_situ = places_in_situ(c);
+  const double d = nominal_particle_size(c);
   const double Wc = o.biaxial.width_particles * d;
   RunTimeEstimate e;
   if (!in_situ)

@@ -24,6 +24,10 @@ bool in_situ(const Case& c) {
 
 }  // namespace
 
+bool places_in_situ(const Case& c) {
+  return c.get_string("particles.shape") == "voronoi" && in_situ(c);
+}
+
 namespace {
 
 // The `pack` case that makes the backfill: the scene's domain (in situ) or

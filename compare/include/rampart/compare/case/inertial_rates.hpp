@@ -33,6 +33,10 @@
 
 namespace rampart::compare {
 
+// The nominal particle size (m): the middle of particles.size and
+// particles.size_max (a monosized case's size).
+double nominal_particle_size(const Case& c);
+
 // The wall speed (m/s) that gives inertial number I on the case's nominal
 // backfill.
 double wall_velocity_for_inertial_number(const Case& c, double I);

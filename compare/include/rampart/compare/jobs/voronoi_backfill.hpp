@@ -73,6 +73,10 @@ double plan_backfill_particles(ScenePlan& plan, const Case& c,
 std::optional<VoronoiBackfill> voronoi_backfill_from_case(
     const Case& c, const VoronoiSizing& sizing);
 
+// Whether the case's backfill is placed in situ (particles.shape =
+// "voronoi" and packing.method = "in_situ"): no deposition, no trim.
+bool places_in_situ(const Case& c);
+
 // The in-situ packing the wall scene of the case places (the very cells
 // the DEM wall starts from); throws InputError unless particles.shape =
 // "voronoi" and packing.method = "in_situ".
