@@ -44,7 +44,7 @@ void add_contact(const b2Contact* c, ContactRecorder* out) {
 }  // namespace
 
 void World::Impl::collect_contacts(ContactRecorder* out, BodyId only) const {
-  out->begin_step(options.dt);
+  out->begin_step(impulse_dt());
   if (only == kNoBody) {
     for (const b2Contact* c = world->GetContactList(); c; c = c->GetNext())
       add_contact(c, out);

@@ -188,6 +188,17 @@ DepositionSummary deposit(const packing::ParticleList& particles,
   const bool no_sleep_in_fall =
       world->gravity() * kSleepTime < 2.0 * kSleepSpeed;
   if (no_sleep_in_fall) world->set_sleeping_allowed(false);
+  // The height rule: window means of the centre of mass's height.
+  const long window = std::max(1L, std::lround(o.rest_window / dt));
+  double height_sum = 0.0, previous_mean = 0.0;
+  long in_window = 0;
+  bool have_previous = false;
+  auto centre_height = [&] {
+    double moment = 0.0;
+    for (BodyId id : s.particles)
+      moment += world->mass(id) * world->centre_of_mass(id).y;
+    return moment / mass;
+  };
   for (long k = 1; k <= o.max_steps; ++k) {
     if (no_sleep_in_fall && k == armed_after) world->set_sleeping_allowed(true);
     RunStatus st = world->step();
@@ -211,6 +222,25 @@ DepositionSummary deposit(const packing::ParticleList& particles,
           << o.quiet_steps << " steps";
       s.status = {Termination::kKineticEnergyLow, out.str(), k};
       return s;
+    }
+    if (o.rest == DepositionRest::kHeight) {
+      height_sum += centre_height();
+      if (++in_window < window) continue;
+      const double mean = height_sum / static_cast<double>(in_window);
+      height_sum = 0.0;
+      in_window = 0;
+      const double change = std::abs(mean - previous_mean);
+      const bool steady = have_previous &&
+                          change < o.rest_height_change * s.particle_size;
+      previous_mean = mean;
+      have_previous = true;
+      if (steady) {
+        std::ostringstream out;
+        out << "mean centre height steady: changed " << change
+            << " m between two " << o.rest_window << " s windows";
+        s.status = {Termination::kHeightSteady, out.str(), k};
+        return s;
+      }
     }
   }
   std::ostringstream out;

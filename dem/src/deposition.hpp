@@ -14,6 +14,7 @@
 #include "rampart/base/invalid.hpp"
 #include "rampart/dem/body.hpp"
 #include "rampart/dem/run_status.hpp"
+#include "rampart/dem/scene_options.hpp"
 #include "rampart/dem/world.hpp"
 #include "rampart/packing/packing.hpp"
 
@@ -28,9 +29,16 @@ struct Container {
   double wall_thickness = 1.0;    // m; > 0
 };
 
-// The rest criterion: Box2D sleep of every body, or the mass-weighted rms
-// speed sqrt(2 KE / M) below settle_speed for quiet_steps consecutive
-// steps. The criterion is armed only after the free-fall time of the
+// The rest criterion (`rest`):
+//  - speed: Box2D sleep of every body, or the mass-weighted rms speed
+//    sqrt(2 KE / M) below settle_speed for quiet_steps consecutive steps;
+//  - height: the speed rule, or, whichever holds first, the mass-weighted
+//    mean height of the particle centres, averaged over consecutive
+//    windows of rest_window seconds, changing by less than
+//    rest_height_change x d between two windows (d the mean bounding
+//    diameter). It ignores the slow vertical "breathing" of a tall settled
+//    pile, which the speed rule alone waits out (scene_options.hpp).
+// Either criterion is armed only after the free-fall time of the
 // highest particle to the base, so that the slow start under low gravity
 // (0.1 m/s2 in the source) is not taken for rest. Under a gravity so low
 // that a particle falling from rest stays below Box2D's sleep speed
@@ -46,13 +54,17 @@ struct DepositionOptions {
   double drop_fill = 0.4;       // bounding-circle area fraction, (0, 0.5]
   double settle_speed = 0.005;  // m/s; half Box2D's sleep speed
   int quiet_steps = 60;         // consecutive steps below settle_speed
+  DepositionRest rest = DepositionRest::kSpeed;
+  double rest_window = 5.0;          // s of simulated time, > 0
+  double rest_height_change = 0.01;  // fraction of d, > 0
   long max_steps = 200000;      // step limit
 
   bool validate(Invalid* why = nullptr) const;
 };
 
 struct DepositionSummary {
-  RunStatus status;  // kAllAsleep | kKineticEnergyLow | kStepLimit | failure
+  // kAllAsleep | kKineticEnergyLow | kHeightSteady | kStepLimit | failure
+  RunStatus status;
   std::vector<BodyId> particles;  // body of each input particle, in order
   BodyId base = kNoBody;
   BodyId left_wall = kNoBody;

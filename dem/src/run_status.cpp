@@ -10,6 +10,8 @@ const char* termination_name(Termination kind) {
       return "all-asleep";
     case Termination::kKineticEnergyLow:
       return "kinetic-energy-low";
+    case Termination::kHeightSteady:
+      return "height-steady";
     case Termination::kStepLimit:
       return "step-limit";
     case Termination::kBlowUp:

@@ -12,6 +12,34 @@ bool in(double v, double lo, double hi) {
 
 }  // namespace
 
+const char* deposition_rest_name(DepositionRest rest) {
+  return rest == DepositionRest::kHeight ? "height" : "speed";
+}
+
+bool parse_deposition_rest(const std::string& name, DepositionRest* rest) {
+  if (name == "speed") {
+    *rest = DepositionRest::kSpeed;
+    return true;
+  }
+  if (name == "height") {
+    *rest = DepositionRest::kHeight;
+    return true;
+  }
+  return false;
+}
+
+Stepping SceneDem::test_stepping() const {
+  return {dt, velocity_iterations, position_iterations};
+}
+
+Stepping SceneDem::setup_stepping() const {
+  return {setup_dt > 0 ? setup_dt : dt,
+          setup_velocity_iterations > 0 ? setup_velocity_iterations
+                                        : velocity_iterations,
+          setup_position_iterations > 0 ? setup_position_iterations
+                                        : position_iterations};
+}
+
 packing::ShapeOptions scene_shape_options(const SceneParticles& particles,
                                           std::uint64_t seed) {
   packing::ShapeOptions s;
@@ -60,6 +88,19 @@ bool validate_scene_groups(const SceneParticles& particles,
   if (dem.position_iterations < 1 || dem.position_iterations > 1000)
     return refuse(why, "dem.position_iterations", dem.position_iterations,
                   "must be in [1, 1000]");
+  if (dem.setup_dt != 0.0 && !in(dem.setup_dt, 1e-5, 0.1))
+    return refuse(why, "dem.setup_dt", dem.setup_dt,
+                  "must be 0 (as dem.dt) or in [1e-5, 0.1] s");
+  if (dem.setup_velocity_iterations < 0 ||
+      dem.setup_velocity_iterations > 1000)
+    return refuse(why, "dem.setup_velocity_iterations",
+                  dem.setup_velocity_iterations,
+                  "must be 0 (as dem.velocity_iterations) or in [1, 1000]");
+  if (dem.setup_position_iterations < 0 ||
+      dem.setup_position_iterations > 1000)
+    return refuse(why, "dem.setup_position_iterations",
+                  dem.setup_position_iterations,
+                  "must be 0 (as dem.position_iterations) or in [1, 1000]");
   if (!in(dem.gravity, 0.0, 100.0) || dem.gravity == 0.0)
     return refuse(why, "dem.gravity", dem.gravity, "must be in (0, 100] m/s2");
   if (!in(dem.deposition_friction, 0.0, 2.0))

@@ -20,9 +20,11 @@ std::unique_ptr<World> make_scene_world(const SceneDem& dem,
                                         const ScenePacking& packing,
                                         Invalid* why) {
   WorldOptions wo;
-  wo.dt = dem.dt;
-  wo.velocity_iterations = dem.velocity_iterations;
-  wo.position_iterations = dem.position_iterations;
+  // Built for the set-up; the test's stepping is set when it starts.
+  const Stepping setup = dem.setup_stepping();
+  wo.dt = setup.dt;
+  wo.velocity_iterations = setup.velocity_iterations;
+  wo.position_iterations = setup.position_iterations;
   wo.gravity = dem.gravity;
   wo.skin = packing.skin;
   if (!wo.validate(why)) return nullptr;
@@ -90,6 +92,7 @@ DepositionOptions scene_deposition(const SceneParticles& particles,
   o.friction = dem.deposition_friction;
   o.seed = seed;
   o.max_steps = dem.deposition_max_steps;
+  o.rest = dem.deposition_rest;
   return o;
 }
 

@@ -250,6 +250,15 @@ void World::set_gravity(double gravity) {
 
 double World::gravity() const { return impl_->options.gravity; }
 
+void World::set_stepping(double dt, int velocity_iterations,
+                         int position_iterations) {
+  assert(std::isfinite(dt) && dt > 0.0 && velocity_iterations >= 1 &&
+         position_iterations >= 1);
+  impl_->options.dt = dt;
+  impl_->options.velocity_iterations = velocity_iterations;
+  impl_->options.position_iterations = position_iterations;
+}
+
 void World::wake_all() {
   for (const BodySlot& s : impl_->bodies)
     if (s.body && s.kind != BodyKind::kStatic) s.body->SetAwake(true);
@@ -290,13 +299,16 @@ RunStatus World::step() {
   if (!m.check_state(false, &message)) return fail("before step ");
   m.world->Step(static_cast<float>(m.options.dt), m.options.velocity_iterations,
                 m.options.position_iterations);
+  m.last_dt = m.options.dt;
   if (!m.check_state(true, &message)) {
     RunStatus s = fail("step ");
     s.steps = 1;
     ++m.steps;
+    m.time += m.options.dt;
     return s;
   }
   ++m.steps;
+  m.time += m.options.dt;
   return {Termination::kCompleted, {}, 1};
 }
 
@@ -314,7 +326,7 @@ RunStatus World::run(long steps) {
 }
 
 long World::step_count() const { return impl_->steps; }
-double World::time() const { return impl_->steps * impl_->options.dt; }
+double World::time() const { return impl_->time; }
 
 // --- queries -----------------------------------------------------------
 
@@ -468,7 +480,7 @@ std::vector<FixtureContact> World::fixture_contacts(BodyId a, BodyId b) const {
     fc.friction = e->contact->GetFriction();
     fc.points = m->pointCount;
     for (int i = 0; i < m->pointCount; ++i)
-      fc.normal_force += m->points[i].normalImpulse / impl_->options.dt;
+      fc.normal_force += m->points[i].normalImpulse / impl_->impulse_dt();
     out.push_back(fc);
   }
   return out;

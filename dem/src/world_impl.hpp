@@ -55,6 +55,11 @@ struct World::Impl {
   std::unique_ptr<b2World> world;
   std::vector<BodySlot> bodies;
   long steps = 0;
+  double time = 0.0;  // s, the steps' dt summed
+  // The dt of the last step: its impulses become forces over it, even
+  // after set_stepping changed the next step's.
+  double last_dt = 0.0;
+  double impulse_dt() const { return last_dt > 0.0 ? last_dt : options.dt; }
   bool failed = false;
   RunStatus failure;
   // Guard memory: extreme dynamic-body heights seen so far.

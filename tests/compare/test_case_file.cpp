@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <unistd.h>
 
 #include <filesystem>
@@ -516,6 +518,50 @@ TEST(CaseFile, PresetsFillOnlyWhatTheCaseLeavesOut) {
   EXPECT_EQ(load_case_string(fast.to_toml(), {"dem.preset=accurate"})
                 .get_int("dem.position_iterations"),
             6);
+}
+
+// The fast preset loads at a target inertial number only where the case
+// leaves the loading rate out, ranked like its other fields: its set-up
+// keeps the source's step with the height rest rule.
+TEST(CaseFile, FastPresetSetsTheLoadingRateTheCaseLeavesOut) {
+  const Case wall = load_case_string("[dem]\npreset = \"fast\"\n");
+  EXPECT_DOUBLE_EQ(wall.get_double("dem.setup_dt"), 1.0 / 60.0);
+  EXPECT_EQ(wall.get_int("dem.setup_velocity_iterations"), 8);
+  EXPECT_EQ(wall.get_int("dem.setup_position_iterations"), 3);
+  EXPECT_EQ(wall.get_string("dem.deposition_rest"), "height");
+  EXPECT_DOUBLE_EQ(wall.get_double("wall.inertial_number"), 5e-4);
+  // v = I H0 sqrt(g H0 / 2) / d = 5e-4 x 20 x sqrt(0.1 x 20 / 2) / 1.
+  EXPECT_NEAR(wall.get_double("wall.velocity"), 0.01, 1e-12);
+  EXPECT_EQ(wall.get_double("biaxial.inertial_number"), 0.0);
+  // The file's own speed beats its own preset; --set's preset beats the
+  // file's speed; --set's speed beats --set's preset.
+  const std::string file =
+      "[dem]\npreset = \"fast\"\n[wall]\nvelocity = 0.006\n";
+  const Case kept = load_case_string(file);
+  EXPECT_DOUBLE_EQ(kept.get_double("wall.velocity"), 0.006);
+  EXPECT_EQ(kept.get_double("wall.inertial_number"), 0.0);
+  EXPECT_DOUBLE_EQ(kept.get_double("dem.dt"), 1.0 / 30.0);
+  const Case replaced =
+      load_case_string("[wall]\nvelocity = 0.006\n", {"dem.preset=fast"});
+  EXPECT_DOUBLE_EQ(replaced.get_double("wall.inertial_number"), 5e-4);
+  EXPECT_NEAR(replaced.get_double("wall.velocity"), 0.01, 1e-12);
+  const Case speed_wins = load_case_string(
+      "", {"dem.preset=fast", "wall.velocity=0.004"});
+  EXPECT_DOUBLE_EQ(speed_wins.get_double("wall.velocity"), 0.004);
+  EXPECT_EQ(speed_wins.get_double("wall.inertial_number"), 0.0);
+  // A biaxial case: the platen's rate, not the wall's. v = I H sqrt(p /
+  // rho) / d with H = 2 x 40 d, p = 1 kPa, rho = 2660 kg/m3.
+  const Case biaxial = load_case_string(
+      "[scene]\nkind = \"biaxial\"\n[biaxial]\nwidth_particles = 40\n"
+      "platen_velocity = 0.005\n",
+      {"dem.preset=fast"});
+  EXPECT_DOUBLE_EQ(biaxial.get_double("biaxial.inertial_number"), 5e-4);
+  EXPECT_NEAR(biaxial.get_double("biaxial.platen_velocity"),
+              5e-4 * 80.0 * std::sqrt(1000.0 / 2660.0), 1e-12);
+  EXPECT_EQ(biaxial.get_double("wall.inertial_number"), 0.0);
+  // Resolved, the case reloads to itself.
+  EXPECT_EQ(load_case_string(biaxial.to_toml()), biaxial);
+  EXPECT_EQ(load_case_string(wall.to_toml()), wall);
 }
 
 }  // namespace

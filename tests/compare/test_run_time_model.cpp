@@ -25,8 +25,23 @@ TEST(RunTimeModel, DepositionIsTheFreeFallAndHalfAgain) {
   const double top = 10.0 + 400 * std::numbers::pi / 4 / (0.4 * 20);
   const double fall = std::sqrt(2 * top / 0.1) * 60;
   EXPECT_NEAR(fall, 1883.5, 0.1);
-  EXPECT_EQ(deposition_steps(400, 1.0, 20, 0.1, 1.0 / 60),
+  EXPECT_EQ(deposition_steps(400, 1.0, 20, 0.1, 1.0 / 60,
+                             dem::DepositionRest::kSpeed),
             std::ceil(1.5 * fall));
+  // The height rule's settling is a quarter of the fall.
+  EXPECT_EQ(deposition_steps(400, 1.0, 20, 0.1, 1.0 / 60,
+                             dem::DepositionRest::kHeight),
+            std::ceil(1.25 * fall));
+}
+
+// A settled stage's cost follows 1 + the solver's iterations (8 and 3 the
+// calibration's); the fall's does not.
+TEST(RunTimeModel, ASettledStagesCostFollowsTheIterations) {
+  const double calibrated = us_per_particle_step("dodecagon", false, 2000);
+  EXPECT_DOUBLE_EQ(us_per_particle_step("dodecagon", false, 2000, 4, 2),
+                   calibrated * 7.0 / 12.0);
+  EXPECT_DOUBLE_EQ(us_per_particle_step("dodecagon", true, 2000, 4, 2),
+                   us_per_particle_step("dodecagon", true, 2000));
 }
 
 TEST(RunTimeModel, ThePlansPredictionIsItsStagesSum) {
@@ -38,7 +53,8 @@ TEST(RunTimeModel, ThePlansPredictionIsItsStagesSum) {
   const double n = plan.cost_of("particles");
   const double d = 1.0, W = 4 * 8 * d;
   const double expected = 1e-6 * n *
-                          (deposition_steps(n, d, W, 0.1, 0.0166667) *
+                          (deposition_steps(n, d, W, 0.1, 0.0166667,
+                                            dem::DepositionRest::kSpeed) *
                                us_per_particle_step("dodecagon", true, n) +
                            (300 + plan.cost_of("motion_steps")) *
                                us_per_particle_step("dodecagon", false, n));
@@ -80,8 +96,9 @@ TEST(RunTimeModel, AQuickWallsStagesTakeThePredictedSteps) {
   EXPECT_NEAR(static_cast<double>(motion) / plan.cost_of("motion_steps"), 1.0,
               0.06);
   const double W = s["W"].get<double>();
-  const double predicted = deposition_steps(plan.cost_of("particles"), 1.0, W,
-                                            0.1, c.get_double("dem.dt"));
+  const double predicted =
+      deposition_steps(plan.cost_of("particles"), 1.0, W, 0.1,
+                       c.get_double("dem.dt"), dem::DepositionRest::kSpeed);
   EXPECT_NEAR(static_cast<double>(deposit) / predicted, 1.0, 0.3)
       << deposit << " steps against " << predicted;
 }

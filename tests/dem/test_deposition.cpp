@@ -74,6 +74,61 @@ TEST(Deposition, MethodsDefaultsSettleUnderLowGravity) {
       highest_particle_top(world), s.kinetic_energy);
 }
 
+double mean_centre_height(const World& world) {
+  double moment = 0.0, mass = 0.0;
+  for (BodyId id : world.particle_bodies()) {
+    moment += world.mass(id) * world.centre_of_mass(id).y;
+    mass += world.mass(id);
+  }
+  return moment / mass;
+}
+
+// The height rest rule ends a deposition once the pile's mean height
+// stops moving (or once the speed rule holds, if that comes first). Here
+// the speed rule is first made unreachable (a rest speed of 1e-9 m/s) so
+// that the height rule alone ends the fall: it must, and on the pile the
+// speed rule ends on. Tolerance: the rule allows 0.01 d between its 5 s
+// windows; the pile may settle a little more after it, and 0.05 d (five
+// windows' worth) bounds that here. With both, never later than speed.
+TEST(Deposition, HeightRestRuleEndsOnThePileTheSpeedRuleReaches) {
+  auto run = [](DepositionRest rest, double settle_speed, double* height,
+                long* steps) {
+    World world;  // gravity 0.1 m/s2, as in the source
+    DepositionOptions d;
+    d.container.width = 10.0;
+    d.seed = 8;
+    d.rest = rest;
+    d.settle_speed = settle_speed;
+    d.max_steps = 20000;
+    const DepositionSummary s = deposit(dodecagons(80, 8), d, &world);
+    EXPECT_FALSE(s.status.failed()) << s.status.message;
+    *height = mean_centre_height(world) / s.particle_size;
+    *steps = s.status.steps;
+    return s.status.kind;
+  };
+  double by_speed = 0, by_height = 0, by_either = 0;
+  long speed_steps = 0, height_steps = 0, either_steps = 0;
+  const Termination speed =
+      run(DepositionRest::kSpeed, 0.005, &by_speed, &speed_steps);
+  const Termination height =
+      run(DepositionRest::kHeight, 1e-9, &by_height, &height_steps);
+  const Termination either =
+      run(DepositionRest::kHeight, 0.005, &by_either, &either_steps);
+  EXPECT_TRUE(speed == Termination::kKineticEnergyLow ||
+              speed == Termination::kAllAsleep);
+  EXPECT_TRUE(height == Termination::kHeightSteady ||
+              height == Termination::kAllAsleep)
+      << termination_name(height);
+  EXPECT_NEAR(by_height, by_speed, 0.05);
+  EXPECT_NE(either, Termination::kStepLimit);
+  EXPECT_LE(either_steps, speed_steps);
+  std::printf(
+      "[ info ] height rule alone: %s after %ld steps, mean centre %.4f d; "
+      "speed rule: %ld steps, %.4f d; either: %ld steps\n",
+      termination_name(height), height_steps, by_height, speed_steps,
+      by_speed, either_steps);
+}
+
 // Max particle displacement of an in-situ packing (cells placed where
 // they are, static walls on the domain edges) after `steps` steps at
 // gravity 0.1 m/s2.

@@ -274,5 +274,39 @@ TEST(WallScene, SameSeedSameFinalHash) {
   EXPECT_NE(run_wall_scene(o).final_hash, a.final_hash);
 }
 
+// dem.setup_dt and its iterations step the set-up; the test steps at
+// dem.dt. A fast test after the source's set-up starts from exactly the
+// backfill the source's protocol tests (the same row 0, bit for bit), and
+// then moves in steps of its own dt; set up at the coarse step, the
+// backfill is another one.
+TEST(WallScene, TheSetUpStepsAtItsOwnStepAndTheTestAtItsOwn) {
+  WallSceneOptions source = small_active();
+  source.wall.travel = 0.002;
+  WallSceneOptions fast = source;
+  fast.dem.dt = 1.0 / 30.0;
+  fast.dem.velocity_iterations = 4;
+  fast.dem.position_iterations = 2;
+  WallSceneOptions fast_setup = fast;
+  fast.dem.setup_dt = source.dem.dt;
+  fast.dem.setup_velocity_iterations = source.dem.velocity_iterations;
+  fast.dem.setup_position_iterations = source.dem.position_iterations;
+  const WallResult a = run_wall_scene(source);
+  const WallResult b = run_wall_scene(fast);
+  const WallResult c = run_wall_scene(fast_setup);
+  for (const WallResult* r : {&a, &b, &c})
+    ASSERT_EQ(r->status.kind, Termination::kCompleted) << r->status.message;
+  EXPECT_EQ(b.rows.front().H, a.rows.front().H);
+  EXPECT_EQ(b.rows.front().P, a.rows.front().P);
+  EXPECT_EQ(b.summary.particles, a.summary.particles);
+  EXPECT_NE(c.rows.front().P, a.rows.front().P);
+  const WallRow& last = b.rows.back();
+  ASSERT_GT(last.step, 0);
+  EXPECT_NEAR(last.time / static_cast<double>(last.step), 1.0 / 30.0, 1e-12);
+  // The same travel in about half the motion steps.
+  EXPECT_NEAR(static_cast<double>(b.summary.motion_steps) /
+                  static_cast<double>(a.summary.motion_steps),
+              0.5, 0.05);
+}
+
 }  // namespace
 }  // namespace rampart::dem

@@ -3,16 +3,35 @@
 #include "rampart/compare/case/case_file.hpp"
 
 namespace rampart::compare {
+namespace {
+
+// The fast preset's loading rate: half the quasi-static limit of Li
+// (2020, ch. 5, eq 5.2), so that a sample whose height or stress moves
+// during the test stays below it.
+constexpr double kFastInertialNumber = 5e-4;
+
+}  // namespace
 
 std::vector<PresetValue> preset_values(std::string_view group,
                                        std::string_view name) {
   using V = std::vector<PresetValue>;
   if (group == "dem") {
-    // Time step and solver iterations: half and double the defaults.
+    // fast: the set-up as the source steps it (a coarser step deposits a
+    // denser sample) ending at the height rest rule, the test at twice
+    // the step and half the iterations, loaded at inertial number
+    // kFastInertialNumber (docs/tradeoffs.md, "Presets at full scale").
     if (name == "fast")
       return V{{"dem.dt", 1.0 / 30.0},
                {"dem.velocity_iterations", std::int64_t{4}},
-               {"dem.position_iterations", std::int64_t{2}}};
+               {"dem.position_iterations", std::int64_t{2}},
+               {"dem.setup_dt", 1.0 / 60.0},
+               {"dem.setup_velocity_iterations", std::int64_t{8}},
+               {"dem.setup_position_iterations", std::int64_t{3}},
+               {"dem.deposition_rest", std::string("height")},
+               {"wall.inertial_number", kFastInertialNumber, "wall.velocity"},
+               {"biaxial.inertial_number", kFastInertialNumber,
+                "biaxial.platen_velocity"}};
+    // accurate: half the step and twice the iterations, the whole run.
     if (name == "balanced")
       return V{{"dem.dt", 0.0166667},
                {"dem.velocity_iterations", std::int64_t{8}},
@@ -33,16 +52,29 @@ std::vector<PresetValue> preset_values(std::string_view group,
   return {};
 }
 
-void apply_presets(Case& c, const std::set<std::string>& from_file,
-                   const std::set<std::string>& from_overrides) {
+void apply_presets(Case& c, std::set<std::string>& from_file,
+                   std::set<std::string>& from_overrides) {
   for (const std::string group : {"dem", "dlo"}) {
     const bool set_now = from_overrides.count(group + ".preset") > 0;
+    auto given = [&](std::string_view key) {
+      const std::string k(key);
+      return !k.empty() &&
+             (from_overrides.count(k) || (!set_now && from_file.count(k)));
+    };
+    const std::string& kind = c.get_string("scene.kind");
+    // A loading rate only where the scene has that loading: a biaxial
+    // case keeps its wall keys as they are, and the other way round.
+    auto loads = [&](std::string_view key) {
+      if (key.starts_with("wall.")) return kind == "wall" || kind == "compare";
+      if (key.starts_with("biaxial."))
+        return kind == "biaxial" || kind == "compare";
+      return true;
+    };
     for (const PresetValue& p :
          preset_values(group, c.get_string(group + ".preset"))) {
-      const std::string key(p.key);
-      if (from_overrides.count(key) || (!set_now && from_file.count(key)))
-        continue;
+      if (!loads(p.key) || given(p.key) || given(p.same_as)) continue;
       c.set(p.key, p.value);
+      (set_now ? from_overrides : from_file).insert(std::string(p.key));
     }
   }
 }

@@ -13,6 +13,10 @@ namespace {
 // walls and strength tests of 230 to 1974 particles; a loose sample,
 // deposited at a higher friction, took 1.2).
 constexpr double kSettleFraction = 0.5;
+// The same under the height rule (dem.deposition_rest = "height"), which
+// ends when the pile's mean height stops moving: measured on strength
+// tests at scaling ratio 40 (docs/benchmarks.md, "Run-time model").
+constexpr double kHeightSettleFraction = 0.25;
 
 // The deposition's drop column (dem/src/deposition.hpp): it starts this
 // many particle sizes above the base and its bounding circles fill this
@@ -76,21 +80,28 @@ void print_predicted_time(const ScenePlan& plan, const std::string& scene) {
 }
 
 double us_per_particle_step(std::string_view shape, bool falling,
-                            double particles) {
+                            double particles, int velocity_iterations,
+                            int position_iterations) {
   const ShapeCost* cost = &kCosts[1];
   for (const ShapeCost& c : kCosts)
     if (c.shape == shape) cost = &c;
-  const double at_1000 = falling ? cost->falling : cost->settled;
+  const double at_1000 =
+      falling ? cost->falling
+              : cost->settled *
+                    (1.0 + velocity_iterations + position_iterations) / 12.0;
   return at_1000 * std::pow(std::max(particles, 1.0) / 1000.0, cost->exponent);
 }
 
 double deposition_steps(double particles, double d, double width,
-                        double gravity, double dt) {
+                        double gravity, double dt, dem::DepositionRest rest) {
   const double bounding_area = particles * std::numbers::pi * d * d / 4.0;
   const double top =
       kDropClearanceSizes * d + bounding_area / (kDropFill * width);
   const double fall = std::sqrt(2.0 * top / gravity) / dt;
-  return std::ceil((1.0 + kSettleFraction) * fall);
+  const double settle = rest == dem::DepositionRest::kHeight
+                            ? kHeightSettleFraction
+                            : kSettleFraction;
+  return std::ceil((1.0 + settle) * fall);
 }
 
 }  // namespace rampart::compare

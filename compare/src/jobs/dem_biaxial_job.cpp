@@ -123,12 +123,22 @@ RunTimeEstimate biaxial_run_time(const Case& c,
   const bool in_situ = places_in_situ(c);
   const double d = nominal_particle_size(c);
   const double Wc = o.biaxial.width_particles * d;
+  const dem::Stepping setup = o.dem.setup_stepping();
+  const dem::Stepping test = o.dem.test_stepping();
   RunTimeEstimate e;
   if (!in_situ)
     e.stages.push_back(
-        {"deposit", deposition_steps(particles, d, Wc, o.dem.gravity, o.dem.dt),
+        {"deposit",
+         deposition_steps(particles, d, Wc, o.dem.gravity, setup.dt,
+                          o.dem.deposition_rest),
          particles, us_per_particle_step(shape, true, particles)});
-  const double settled = us_per_particle_step(shape, false, particles);
+  // The set-up's stages at its own iterations, the test at the test's.
+  const double settled =
+      us_per_particle_step(shape, false, particles, setup.velocity_iterations,
+                           setup.position_iterations);
+  const double tested =
+      us_per_particle_step(shape, false, particles, test.velocity_iterations,
+                           test.position_iterations);
   const double ramp = static_cast<double>(o.ramp.changes) *
                       static_cast<double>(o.ramp.steps_between);
   e.stages.push_back({"ramp", in_situ ? ramp : 2 * ramp, particles, settled});
@@ -136,7 +146,7 @@ RunTimeEstimate biaxial_run_time(const Case& c,
                       kConfineStepsPerSize * 2.0 * o.biaxial.width_particles +
                           static_cast<double>(o.biaxial.confinement_hold),
                       particles, settled});
-  e.stages.push_back({"shear", shear_steps, particles, settled});
+  e.stages.push_back({"shear", shear_steps, particles, tested});
   return e;
 }
 

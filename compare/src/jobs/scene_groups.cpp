@@ -26,6 +26,11 @@ void read_scene_groups(const Case& c, dem::SceneParticles* p,
   dem->dt = c.get_double("dem.dt");
   dem->velocity_iterations = int_field(c, "dem.velocity_iterations");
   dem->position_iterations = int_field(c, "dem.position_iterations");
+  dem->setup_dt = c.get_double("dem.setup_dt");
+  dem->setup_velocity_iterations = int_field(c, "dem.setup_velocity_iterations");
+  dem->setup_position_iterations = int_field(c, "dem.setup_position_iterations");
+  dem::parse_deposition_rest(c.get_string("dem.deposition_rest"),
+                             &dem->deposition_rest);
   dem->gravity = c.get_double("dem.gravity");
   dem->deposition_friction = c.get_double("dem.deposition_friction");
   dem->compact = c.get_bool("dem.compact");

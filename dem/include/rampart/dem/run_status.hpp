@@ -11,6 +11,7 @@ enum class Termination {
   kCompleted,         // ran the steps it was asked for
   kAllAsleep,         // every dynamic body went to Box2D sleep
   kKineticEnergyLow,  // the kinetic-energy rest criterion held
+  kHeightSteady,      // the mean-height rest criterion held
   kStepLimit,         // stopped at the step limit before coming to rest
   kBlowUp,            // non-finite or runaway state (message says which body)
   kInvalidInput,      // rejected before stepping (message names the field)

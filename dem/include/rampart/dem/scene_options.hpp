@@ -34,17 +34,50 @@ struct RampOptions {
   long steps_between = 30;  // solver steps after each increment, >= 0
 };
 
+// How a deposition decides the fall is over (deposition.hpp):
+//   speed:  every body asleep, or the rms speed below 0.005 m/s for 60
+//           steps (the source's rest: Box2D's sleep);
+//   height: the speed rule or, whichever first, the mean height of the
+//           particle centres, averaged over consecutive 5 s windows,
+//           changing by less than 0.01 d. A tall
+//           settled pile keeps "breathing" (the iterative solver's
+//           compliance: a vertical oscillation of a few hundredths of d
+//           with a period of seconds) long after it stopped rearranging,
+//           and the speed rule waits for that to die out.
+enum class DepositionRest { kSpeed, kHeight };
+const char* deposition_rest_name(DepositionRest rest);  // "speed" | "height"
+bool parse_deposition_rest(const std::string& name, DepositionRest* rest);
+
+// A step's settings: time step and Box2D's solver iterations.
+struct Stepping {
+  double dt = 1.0 / 60.0;
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+};
+
 struct SceneDem {
   double dt = 1.0 / 60.0;              // s; [1e-5, 0.1]
   int velocity_iterations = 8;         // [1, 1000]
   int position_iterations = 3;         // [1, 1000]
+  // The set-up's stepping (deposit, ramps, the biaxial's confinement):
+  // 0 = the same as the test's (dt and the iterations above), which
+  // steps only the wall's motion or the biaxial's shearing. The deposited
+  // density depends on the step (a coarser one packs tighter), so a fast
+  // test can keep the source's set-up.
+  double setup_dt = 0.0;               // s; 0 or [1e-5, 0.1]
+  int setup_velocity_iterations = 0;   // 0 or [1, 1000]
+  int setup_position_iterations = 0;   // 0 or [1, 1000]
   double gravity = 0.1;                // m/s2 during deposition, > 0
   double deposition_friction = 0.1;    // [0, 2]
   long deposition_max_steps = 200000;  // settle step limit
+  DepositionRest deposition_rest = DepositionRest::kSpeed;
   // World::compact once the fall is over (before the friction or gravity
   // ramp): the same assembly, faster to step; false steps the world as it
   // fell, which is what every run did before compaction existed.
   bool compact = true;
+
+  Stepping test_stepping() const;
+  Stepping setup_stepping() const;  // each 0 replaced by the test's value
 };
 
 // The caps on a scene's motion (the wall's travel, the biaxial's

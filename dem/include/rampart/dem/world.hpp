@@ -61,6 +61,12 @@ class World {
   // old value until the contact ends).
   void set_particle_friction(double friction);
   void set_gravity(double gravity);  // m/s2, downwards
+  // The time step and solver iterations of the steps that follow (a
+  // scene's set-up and its test may step differently; Box2D scales the
+  // warm-started impulses by the ratio of the steps). Values must pass
+  // WorldOptions::validate.
+  void set_stepping(double dt, int velocity_iterations,
+                    int position_iterations);
   double gravity() const;
   // Sleeping islands ignore gravity and friction changes until woken.
   void wake_all();
@@ -91,7 +97,7 @@ class World {
   RunStatus step();
   RunStatus run(long steps);
   long step_count() const;
-  double time() const;  // s, step_count * dt
+  double time() const;  // s, the steps' dt summed
 
   // --- queries -------------------------------------------------------
   int body_count() const;  // ids in use or removed: ids are < body_count

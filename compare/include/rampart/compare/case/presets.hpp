@@ -1,8 +1,13 @@
 // Speed-accuracy presets (`[dem] preset`, `[dlo] preset`; docs/tradeoffs.md):
 // each names values for a few fields, used for every one of them the case
-// file and --set leave out. "balanced" is the schema's defaults; "fast"
-// halves the DEM's time resolution and iterations (a quarter of the DLO's
-// nodes), "accurate" doubles them (four times the nodes).
+// file and --set leave out. "balanced" is the schema's defaults, the
+// source's protocol. DEM "fast" is the protocol validated at full scale
+// against it (docs/tradeoffs.md, "Presets at full scale"): the set-up at
+// the source's step with the height rest rule, then the test at twice the
+// time step, half the iterations and the loading rate of a target
+// inertial number. DEM "accurate" halves the step and doubles the
+// iterations of the whole run. DLO "fast" uses a quarter of the nodes,
+// "accurate" four times.
 #pragma once
 
 #include <set>
@@ -17,6 +22,9 @@ namespace rampart::compare {
 struct PresetValue {
   std::string_view key;
   FieldValue value;
+  // A field that stands for the same thing (the speed an inertial number
+  // replaces): given where it would win, it keeps the preset's value out.
+  std::string_view same_as = {};
 };
 
 // The fields preset `name` ("fast" | "balanced" | "accurate") of `group`
@@ -28,8 +36,10 @@ std::vector<PresetValue> preset_values(std::string_view group,
 // the overrides (--set) replaces the file's values of its fields, one
 // from the file only fills what the file leaves out, and either way a
 // field the overrides give wins. `from_file` and `from_overrides` are the
-// keys each gave.
-void apply_presets(Case& c, const std::set<std::string>& from_file,
-                   const std::set<std::string>& from_overrides);
+// keys each gave; each field the preset sets joins the set of its
+// preset's source, so that what follows (apply_inertial_numbers) ranks it
+// as given there.
+void apply_presets(Case& c, std::set<std::string>& from_file,
+                   std::set<std::string>& from_overrides);
 
 }  // namespace rampart::compare

@@ -15,8 +15,12 @@
 //   motion    the wall's travel, or the shearing: exact.
 //
 // Each stage's cost per particle-step is the shape's, measured on the
-// compacted scenes of this machine; another machine scales all of them
-// by one factor, which the run's own stages (summary.json "stages") give.
+// compacted scenes of this machine at Box2D's 8 velocity and 3 position
+// iterations; a settled stage's cost scales with 1 + the iterations (the
+// solver's passes over every contact), the fall's hardly at all (its
+// contacts are few). Another machine scales all of them by one factor,
+// which the run's own stages (summary.json "stages") give. The set-up
+// stages step as dem.setup_* says, the test as dem.dt and its iterations.
 #pragma once
 
 #include <string>
@@ -24,6 +28,7 @@
 #include <vector>
 
 #include "rampart/compare/core/scene_plan.hpp"
+#include "rampart/dem/scene_options.hpp"
 
 namespace rampart::compare {
 
@@ -52,12 +57,14 @@ void print_predicted_time(const ScenePlan& plan, const std::string& scene);
 // "dodecagon", "hexagon", "ngon", "voronoi") in a stage of an assembly of
 // `particles`: the fall (`falling`) or a settled, compacted assembly.
 double us_per_particle_step(std::string_view shape, bool falling,
-                            double particles);
+                            double particles, int velocity_iterations = 8,
+                            int position_iterations = 3);
 
 // The steps of a deposition of `particles` of size d into a container
 // `width` wide under `gravity` at time step dt: the free fall from the top
-// of the drop column, and the measured settling after it.
+// of the drop column, and the measured settling after it under the rest
+// rule `rest`.
 double deposition_steps(double particles, double d, double width,
-                        double gravity, double dt);
+                        double gravity, double dt, dem::DepositionRest rest);
 
 }  // namespace rampart::compare
