@@ -525,7 +525,9 @@ TEST(CaseFile, PresetsFillOnlyWhatTheCaseLeavesOut) {
 // keeps the source's step with the height rest rule.
 TEST(CaseFile, FastPresetSetsTheLoadingRateTheCaseLeavesOut) {
   const Case wall = load_case_string("[dem]\npreset = \"fast\"\n");
-  EXPECT_DOUBLE_EQ(wall.get_double("dem.setup_dt"), 1.0 / 60.0);
+  // The set-up's step is the balanced preset's (the schema's default).
+  EXPECT_EQ(wall.get_double("dem.setup_dt"),
+            load_case_string("").get_double("dem.dt"));
   EXPECT_EQ(wall.get_int("dem.setup_velocity_iterations"), 8);
   EXPECT_EQ(wall.get_int("dem.setup_position_iterations"), 3);
   EXPECT_EQ(wall.get_string("dem.deposition_rest"), "height");

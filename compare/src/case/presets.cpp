@@ -9,6 +9,10 @@ namespace {
 // (2020, ch. 5, eq 5.2), so that a sample whose height or stress moves
 // during the test stays below it.
 constexpr double kFastInertialNumber = 5e-4;
+// The source's step as the schema's default writes it (1/60 s to six
+// figures): the balanced preset's, and the fast preset's set-up, so that
+// both set up the same sample.
+constexpr double kSourceDt = 0.0166667;
 
 }  // namespace
 
@@ -24,7 +28,7 @@ std::vector<PresetValue> preset_values(std::string_view group,
       return V{{"dem.dt", 1.0 / 30.0},
                {"dem.velocity_iterations", std::int64_t{4}},
                {"dem.position_iterations", std::int64_t{2}},
-               {"dem.setup_dt", 1.0 / 60.0},
+               {"dem.setup_dt", kSourceDt},
                {"dem.setup_velocity_iterations", std::int64_t{8}},
                {"dem.setup_position_iterations", std::int64_t{3}},
                {"dem.deposition_rest", std::string("height")},
@@ -33,7 +37,7 @@ std::vector<PresetValue> preset_values(std::string_view group,
                 "biaxial.platen_velocity"}};
     // accurate: half the step and twice the iterations, the whole run.
     if (name == "balanced")
-      return V{{"dem.dt", 0.0166667},
+      return V{{"dem.dt", kSourceDt},
                {"dem.velocity_iterations", std::int64_t{8}},
                {"dem.position_iterations", std::int64_t{3}}};
     if (name == "accurate")
