@@ -95,7 +95,10 @@ add_library(rampart_cli STATIC
   src/cli/dlo_wall_command.cpp
   src/cli/dlo_blocks_command.cpp
   src/cli/dlo_footing_command.cpp
+  src/cli/suggest.cpp
+  src/cli/version_text.cpp
 )
+add_dependencies(rampart_cli rampart_git_commit)
 target_link_libraries(rampart_cli PUBLIC rampart_compare CLI11::CLI11)
 target_include_directories(rampart_cli PUBLIC src)
 

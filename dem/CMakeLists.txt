@@ -5,6 +5,7 @@ find_library(BOX2D_LIBRARY box2d REQUIRED)
 
 add_library(rampart_dem STATIC
   src/run_status.cpp
+  src/library_version.cpp
   src/options.cpp
   src/polygon_pieces.cpp
   src/contact_recorder.cpp
@@ -25,6 +26,13 @@ add_library(rampart_dem STATIC
   src/biaxial_scene_stages.cpp
   src/results_json.cpp
 )
+# The installed package's version, for --version: Box2D 2.4.1's own
+# b2_version still says 2.4.0.
+find_package(box2d CONFIG QUIET)
+if(box2d_VERSION)
+  set_source_files_properties(src/library_version.cpp PROPERTIES
+    COMPILE_DEFINITIONS "RAMPART_BOX2D_PACKAGE_VERSION=\"${box2d_VERSION}\"")
+endif()
 target_include_directories(rampart_dem PUBLIC include PRIVATE src)
 target_include_directories(rampart_dem SYSTEM PRIVATE ${BOX2D_INCLUDE_DIR})
 # nlohmann_json is public: the results' to_json are declared beside them.

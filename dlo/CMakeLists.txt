@@ -8,6 +8,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(rampart_dlo STATIC
   src/lp_model.cpp
+  src/library_versions.cpp
   src/lp_solvers.cpp
   src/glpk_backend.cpp
   src/ipopt_backend.cpp

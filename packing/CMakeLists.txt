@@ -1,5 +1,6 @@
 add_library(rampart_packing STATIC
   src/geometry.cpp
+  src/library_version.cpp
   src/packing.cpp
   src/seeds.cpp
   src/voronoi.cpp

@@ -23,10 +23,51 @@ TEST(Cli, VersionAndHelp) {
   const CliRun v = rampart("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_NE(v.out.find("rampart 0."), std::string::npos);
+  // What a result is repeated with: the commit and build, and the
+  // libraries the numbers come from.
+  for (const char* part : {"(commit ", " build)", "Box2D 2.4", "CGAL 5.",
+                           "SuiteSparse ", "CHOLMOD ", "GLPK ", "Ipopt "})
+    EXPECT_NE(v.out.find(part), std::string::npos) << part << "\n" << v.out;
   const CliRun h = rampart("--help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("pack"), std::string::npos);
   EXPECT_EQ(rampart("pack --help").code, 0);
+}
+
+// A misspelt command or option is named, with the nearest names the
+// command has; exit 2 (invalid input), nothing run.
+TEST(Cli, UnknownNamesAreNamedWithTheNearest) {
+  const CliRun unknown = rampart("frobnicate");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("rampart: unknown command 'frobnicate'; the "
+                             "commands are run, pack, compare"),
+            std::string::npos)
+      << unknown.out;
+  const CliRun wal = rampart("dlo wal --phi 30");
+  EXPECT_EQ(wal.code, 2);
+  EXPECT_NE(wal.out.find("rampart dlo: unknown command 'wal'; did you mean "
+                         "wall?"),
+            std::string::npos)
+      << wal.out;
+  const CliRun option = rampart("run --dry-rn cases/wall.toml");
+  EXPECT_EQ(option.code, 2);
+  EXPECT_NE(option.out.find("rampart run: unknown option --dry-rn; did you "
+                            "mean --dry-run?"),
+            std::string::npos)
+      << option.out;
+  // Swapped letters, and a value after the option is not taken for one.
+  const CliRun swapped = rampart("dlo wall --pih 30 --height -1");
+  EXPECT_NE(swapped.out.find("unknown option --pih; did you mean --phi?"),
+            std::string::npos)
+      << swapped.out;
+  // A negative number is a value, not an option: the error is the value's.
+  const CliRun negative = rampart(
+      "dlo wall --phi 30 --delta 0 --condition A --mode passive --height -1 "
+      "--out /nonexistent/x --dry-run");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_EQ(negative.out.find("unknown option"), std::string::npos)
+      << negative.out;
+  EXPECT_NE(negative.out.find("--height"), std::string::npos) << negative.out;
 }
 
 TEST(Cli, PackWritesEveryOutputWithTheSummaryFields) {

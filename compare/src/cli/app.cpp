@@ -5,7 +5,9 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/suggest.hpp"
 #include "cli/supervisor.hpp"
+#include "cli/version_text.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/output.hpp"
 
@@ -42,14 +44,22 @@ Cli::Cli()
     : app_{
           "rampart: granular backfill behind retaining walls, by DEM, limit "
           "analysis and theory"} {
-  app_.set_version_flag("--version",
-                        std::string("rampart ") + rampart::kVersion);
+  app_.set_version_flag("--version", std::function<std::string()>(version_text),
+                        "the release, the commit and build, and the versions "
+                        "of Box2D, CGAL, SuiteSparse, GLPK and Ipopt");
   app_.require_subcommand(1);
   commands_ = add_commands(app_);
 }
 
 std::optional<int> Cli::parse(int argc, const char* const* argv,
                               std::ostream& out, std::ostream& err) {
+  // An unknown command or option is named, with the nearest known names,
+  // before the parser would report only that something was unexpected.
+  if (const std::optional<std::string> unknown =
+          unknown_name(app_, argc, argv)) {
+    err << *unknown << "\nRun with --help for more information.\n";
+    return static_cast<int>(rampart::compare::ExitCode::kInvalidInput);
+  }
   try {
     app_.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,27 @@
+# Run at build time (cmake -P): writes OUT, a header holding the source
+# tree's commit (`git describe --always --dirty`, "unknown" outside a git
+# checkout), and rewrites it only when the commit changed, so that only
+# what includes it is rebuilt.
+execute_process(
+  COMMAND git -c safe.directory=* -C "${SRC}" describe --always --dirty --abbrev=12
+  OUTPUT_VARIABLE commit
+  OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_QUIET
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR commit STREQUAL "")
+  set(commit "unknown")
+endif()
+set(text "// Generated at build time by base/cmake/git_commit.cmake.
+#pragma once
+
+namespace rampart {
+inline constexpr const char* kGitCommit = \"${commit}\";
+}  // namespace rampart
+")
+set(old "")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE "${OUT}" "${text}")
+endif()
