@@ -22,6 +22,7 @@ add_library(rampart_compare STATIC
   src/case/toml_depth.cpp
   src/case/case_schema.cpp
   src/case/presets.cpp
+  src/case/quantity.cpp
   src/case/inertial_rates.cpp
   src/core/csv.cpp
   src/core/folder_lock.cpp

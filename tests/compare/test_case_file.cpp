@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <unistd.h>
 
 #include <filesystem>
@@ -518,6 +519,49 @@ TEST(CaseFile, PresetsFillOnlyWhatTheCaseLeavesOut) {
   EXPECT_EQ(load_case_string(fast.to_toml(), {"dem.preset=accurate"})
                 .get_int("dem.position_iterations"),
             6);
+}
+
+// Numbers with their units, in the file and by --set, are converted to
+// the unit the field is kept in; a unit of another kind, or a field with
+// no unit, is refused naming the field and both units.
+TEST(CaseFile, QuantitiesWithUnitsConvertToTheFieldsUnit) {
+  const Case c = load_case_string(
+      "[biaxial]\nconfining_pressure = \"10 kPa\"\n"
+      "[particles]\nsize = \"500 mm\"\nsize_max = \"0.5 m\"\n"
+      "[dlo]\nphi = \"0.5 rad\"\n"
+      "[design]\nsurcharge = \"2500 Pa\"\nunit_weight = \"18 kN/m3\"\n");
+  EXPECT_DOUBLE_EQ(c.get_double("biaxial.confining_pressure"), 1e4);
+  EXPECT_DOUBLE_EQ(c.get_double("particles.size"), 0.5);
+  EXPECT_DOUBLE_EQ(c.get_double("dlo.phi"), 0.5 * 180.0 / std::numbers::pi);
+  EXPECT_DOUBLE_EQ(c.get_double("design.surcharge"), 2.5);  // kept in kPa
+  EXPECT_DOUBLE_EQ(c.get_double("design.unit_weight"), 18.0);
+  const Case set = load_case_string(
+      "", {"biaxial.confining_pressure=0.2kPa", "dlo.phi=30 deg",
+           "wall.velocity=\"6 mm/s\""});
+  EXPECT_DOUBLE_EQ(set.get_double("biaxial.confining_pressure"), 200.0);
+  EXPECT_DOUBLE_EQ(set.get_double("dlo.phi"), 30.0);
+  EXPECT_DOUBLE_EQ(set.get_double("wall.velocity"), 0.006);
+  auto refusal = [](const std::string& text,
+                    const std::vector<std::string>& overrides = {}) {
+    try {
+      load_case_string(text, overrides);
+    } catch (const InputError& e) {
+      return std::string(e.what()) + " [" + e.key() + "]";
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("[wall]\nvelocity = \"2 kPa\"\n")
+                .find("wall.velocity = \"2 kPa\": kPa is a stress; "
+                      "wall.velocity is kept in m/s, a speed [wall.velocity]"),
+            std::string::npos);
+  EXPECT_NE(refusal("", {"wall.friction=0.3 deg"})
+                .find("wall.friction has no unit to convert deg to"),
+            std::string::npos);
+  EXPECT_NE(refusal("", {"dlo.phi=30 furlongs"}).find("is not a unit"),
+            std::string::npos);
+  // The converted value is checked against the field's bounds as any.
+  EXPECT_NE(refusal("", {"particles.size=0.001 mm"}).find("particles.size"),
+            std::string::npos);
 }
 
 // The fast preset loads at a target inertial number only where the case

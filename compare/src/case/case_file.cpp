@@ -20,6 +20,7 @@
 #include "rampart/base/version.hpp"
 #include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/case/presets.hpp"
+#include "rampart/compare/case/quantity.hpp"
 #include "rampart/compare/case/toml_depth.hpp"
 
 namespace rampart::compare {
@@ -152,6 +153,14 @@ FieldValue convert(const FieldSpec& field, const toml::node& n,
       break;
     case FieldType::kDouble:
       if (auto d = as_number(n)) return *d;
+      // A number with its unit: "10 kPa" (quantity.hpp).
+      if (const auto* text = n.as_string()) {
+        std::string why;
+        if (auto q = parse_quantity(**text, field, &why)) return *q;
+        if (!why.empty())
+          throw InputError(
+              at + key + " = \"" + std::string(**text) + "\": " + why, key);
+      }
       break;
     case FieldType::kString:
       if (const auto* s = n.as_string()) return std::string(**s);
@@ -267,6 +276,19 @@ void apply_override(Case& c, const std::string& assignment) {
     // Shell users write `--set scene.kind=pack`, not `="pack"`.
     set_checked(c, *field, std::string(raw), at);
     return;
+  }
+  if (field->type() == FieldType::kDouble &&
+      (node == nullptr || node->is_string())) {
+    // `--set biaxial.confining_pressure=10kPa` or `="10 kPa"`.
+    const std::string text = node ? std::string(**node->as_string())
+                                  : std::string(raw);
+    std::string why;
+    if (const std::optional<double> q = parse_quantity(text, *field, &why)) {
+      set_checked(c, *field, *q, at);
+      return;
+    }
+    if (!why.empty())
+      throw InputError(at + key + " = " + text + ": " + why, key);
   }
   if (node == nullptr) {
     throw InputError(at + key + ": expected " +
