@@ -70,6 +70,53 @@ TEST(Cli, UnknownNamesAreNamedWithTheNearest) {
   EXPECT_NE(negative.out.find("--height"), std::string::npos) << negative.out;
 }
 
+// The completion script and the man page come from the command tree:
+// bash completes a command and an option from the script, the man page
+// names every command, and `cmake --install` puts both beside the binary
+// and the shipped cases.
+TEST(Cli, CompletionManPageAndInstall) {
+  const CliRun script = rampart("completion bash");
+  ASSERT_EQ(script.code, 0) << script.out;
+  EXPECT_NE(script.out.find("complete -o default -F _rampart rampart"),
+            std::string::npos);
+  const fs::path dir = fresh_dir("completion");
+  fs::create_directories(dir);
+  {
+    std::ofstream(dir / "rampart.bash") << script.out;
+  }
+  auto complete = [&](const std::string& words, int cword) {
+    const std::string cmd =
+        "bash -c 'source " + (dir / "rampart.bash").string() +
+        "; COMP_WORDS=(" + words + "); COMP_CWORD=" + std::to_string(cword) +
+        "; _rampart; echo ${COMPREPLY[@]}' > " + (dir / "out.txt").string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(dir / "out.txt");
+    std::string line;
+    std::getline(in, line);
+    return line;
+  };
+  EXPECT_EQ(complete("rampart dlo w", 2), "wall");
+  EXPECT_EQ(complete("rampart dem wall --ca", 3), "--case");
+  EXPECT_EQ(complete("rampart com", 1), "compare completion");
+  const CliRun man = rampart("man");
+  ASSERT_EQ(man.code, 0);
+  for (const char* part : {".TH RAMPART 1", ".SS \"rampart dem wall\"",
+                           ".SS \"rampart dlo footing\"", "\\-\\-case",
+                           ".SH EXIT STATUS"})
+    EXPECT_NE(man.out.find(part), std::string::npos) << part;
+  const fs::path prefix = dir / "prefix";
+  const std::string install =
+      "cmake --install " + fs::path(RAMPART_BINARY).parent_path().string() +
+      " --prefix " + prefix.string() + " > " + (dir / "install.log").string();
+  ASSERT_EQ(std::system(install.c_str()), 0) << install;
+  for (const char* file :
+       {"bin/rampart", "share/man/man1/rampart.1",
+        "share/bash-completion/completions/rampart",
+        "share/rampart/cases/wall.toml",
+        "share/rampart/cases/studies/smooth_wall_seeds.toml"})
+    EXPECT_TRUE(fs::exists(prefix / file)) << file;
+}
+
 TEST(Cli, PackWritesEveryOutputWithTheSummaryFields) {
   const fs::path d = fresh_dir("pack");
   const CliRun r = rampart(

@@ -35,6 +35,8 @@ std::vector<Command> add_commands(CLI::App& app) {
   commands.push_back(add_dlo_wall_command(*dlo));
   commands.push_back(add_dlo_blocks_command(*dlo));
   commands.push_back(add_dlo_footing_command(*dlo));
+  commands.push_back(add_completion_command(app));
+  commands.push_back(add_man_command(app));
   return commands;
 }
 

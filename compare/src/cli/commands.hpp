@@ -22,5 +22,7 @@ Command add_case_keys_command(CLI::App& case_group);
 Command add_dlo_wall_command(CLI::App& dlo);
 Command add_dlo_blocks_command(CLI::App& dlo);
 Command add_dlo_footing_command(CLI::App& dlo);
+Command add_completion_command(CLI::App& app);
+Command add_man_command(CLI::App& app);
 
 }  // namespace rampart::cli
