@@ -55,6 +55,13 @@ TEST(Cli, UnknownNamesAreNamedWithTheNearest) {
                             "mean --dry-run?"),
             std::string::npos)
       << option.out;
+  // A renamed option: pack's seed generator is --seed-kind (--seeds counts
+  // backfills in compare and bench tradeoff).
+  const CliRun renamed = rampart("pack --domain 10 10 --seeds halton --count 9");
+  EXPECT_NE(renamed.out.find("unknown option --seeds; did you mean "
+                             "--seed-kind or --seed?"),
+            std::string::npos)
+      << renamed.out;
   // Swapped letters, and a value after the option is not taken for one.
   const CliRun swapped = rampart("dlo wall --pih 30 --height -1");
   EXPECT_NE(swapped.out.find("unknown option --pih; did you mean --phi?"),
@@ -120,7 +127,7 @@ TEST(Cli, CompletionManPageAndInstall) {
 TEST(Cli, PackWritesEveryOutputWithTheSummaryFields) {
   const fs::path d = fresh_dir("pack");
   const CliRun r = rampart(
-      "pack --domain 12 8 --seeds grid --count 96 --seed 3 --chamfer 0.1 "
+      "pack --domain 12 8 --seed-kind grid --count 96 --seed 3 --chamfer 0.1 "
       "--out " +
       d.string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -144,7 +151,7 @@ TEST(Cli, PackWritesEveryOutputWithTheSummaryFields) {
 TEST(Cli, PackImcReportsItsErrors) {
   const fs::path d = fresh_dir("imc");
   const CliRun r = rampart(
-      "pack --domain 10 10 --seeds uniform --count 100 --imc-area 1,0.25 "
+      "pack --domain 10 10 --seed-kind uniform --count 100 --imc-area 1,0.25 "
       "--out " +
       d.string());
   ASSERT_EQ(r.code, 0) << r.out;
@@ -177,7 +184,7 @@ TEST(Cli, PackRejectsInvalidValuesNamingTheOption) {
     EXPECT_FALSE(fs::exists(d / "packing.json")) << args;
   }
   EXPECT_EQ(
-      rampart("pack --domain 10 10 --count 5 --seeds hexagonal --out /tmp/x")
+      rampart("pack --domain 10 10 --count 5 --seed-kind hexagonal --out /tmp/x")
           .code,
       2);
 }
@@ -500,7 +507,7 @@ TEST(Cli, BiaxialStudyTabulatesRunsAndRefusesOtherFolders) {
 TEST(Cli, DloBlocksAnalysesAPackingAndRejectsBadInput) {
   // A tessellation from `rampart pack` feeds the block analysis directly.
   const fs::path pk = fresh_dir("blocks_pack");
-  ASSERT_EQ(rampart("pack --domain 24 6 --seeds halton --count 180 --out " +
+  ASSERT_EQ(rampart("pack --domain 24 6 --seed-kind halton --count 180 --out " +
                     pk.string())
                 .code,
             0);

@@ -37,7 +37,7 @@ struct CaseOption {
 const std::vector<CaseOption>& table() {
   static const std::vector<CaseOption> rows = {
     {.command = "pack", .name = "--domain", .keys = {"packing.width", "packing.height"}, .help = "domain width and height, m", .required = true},
-    {.command = "pack", .name = "--seeds", .keys = {"packing.seeds"}, .help = "seed kind", .check_choices = true},
+    {.command = "pack", .name = "--seed-kind", .keys = {"packing.seeds"}, .help = "seed generator (elsewhere --seeds counts backfills)", .check_choices = true},
     {.command = "pack", .name = "--angle", .keys = {"packing.angle"}, .help = "rotated-grid angle, deg"},
     {.command = "pack", .name = "--count", .keys = {"packing.count"}, .help = "number of seeds (grids: the nearest lattice)", .required = true},
     {.command = "pack", .name = "--seed", .keys = {"scene.seed"}, .help = "random seed (integer >= 0)"},

@@ -65,8 +65,16 @@ std::vector<std::string> nearest_names(
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const std::string& c : candidates) {
     if (c == name) continue;
-    // A prefix ("wal" for "wall") ranks as a distance-1 match.
-    const bool prefix = name.size() >= 2 && c.rfind(name, 0) == 0;
+    // A prefix ("wal" for "wall"), or a longer name sharing all but the
+    // name's last letter ("--seeds" for "--seed-kind"), ranks as a
+    // distance-1 match.
+    std::size_t common = 0;
+    while (common < name.size() && common < c.size() &&
+           name[common] == c[common])
+      ++common;
+    const bool prefix =
+        (name.size() >= 2 && common == name.size()) ||
+        (name.size() >= 5 && common + 1 == name.size() && c.size() > name.size());
     const std::size_t d = prefix ? 1 : edit_distance(name, c);
     if (prefix || d <= limit) scored.push_back({d, c});
   }

@@ -18,7 +18,8 @@ std::optional<std::string> unknown_name(const CLI::App& root, int argc,
                                         const char* const* argv);
 
 // The candidates nearest `name`, best first, at most three: those that
-// start with it, and those within an edit distance (insertions, deletions,
+// start with it (or with all of it but its last letter), and those within
+// an edit distance (insertions, deletions,
 // substitutions and swaps of neighbours) of max(2, a third of its length).
 std::vector<std::string> nearest_names(
     const std::string& name, const std::vector<std::string>& candidates);
