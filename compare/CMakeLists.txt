@@ -30,6 +30,7 @@ add_library(rampart_compare STATIC
   src/core/output.cpp
   src/core/scene_plan.cpp
   src/core/run_time_model.cpp
+  src/core/messages.cpp
   src/core/statistics.cpp
   src/core/warnings.cpp
   src/core/worker_pool.cpp

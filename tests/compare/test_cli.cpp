@@ -77,6 +77,30 @@ TEST(Cli, UnknownNamesAreNamedWithTheNearest) {
   EXPECT_NE(negative.out.find("--height"), std::string::npos) << negative.out;
 }
 
+// --quiet (anywhere on the line) silences the progress, the predicted
+// time and "wrote", never a warning.
+TEST(Cli, QuietSaysOnlyWarningsAndErrors) {
+  const fs::path out = fresh_dir("quiet");
+  const std::string wall =
+      "dem wall --case " + std::string(RAMPART_SOURCE_DIR) +
+      "/cases/wall.toml --set wall.height_particles=4 --set wall.travel=0.005 "
+      "--set output.snapshots=[] --out " + out.string() + " --force";
+  const CliRun loud = rampart(wall);
+  ASSERT_EQ(loud.code, 0) << loud.out;
+  EXPECT_NE(loud.out.find("rampart: wrote"), std::string::npos);
+  EXPECT_NE(loud.out.find("run time predicted"), std::string::npos);
+  for (const std::string& args : {wall + " --quiet", "-q " + wall}) {
+    const CliRun quiet = rampart(args);
+    ASSERT_EQ(quiet.code, 0) << quiet.out;
+    EXPECT_EQ(quiet.out.find("rampart: wrote"), std::string::npos) << args;
+    EXPECT_EQ(quiet.out.find("predicted"), std::string::npos) << args;
+    EXPECT_EQ(quiet.out.find("rampart: wall "), std::string::npos) << args;
+    // A 4-size backfill always draws the small_backfill warning.
+    EXPECT_NE(quiet.out.find("warning [small_backfill]"), std::string::npos)
+        << quiet.out;
+  }
+}
+
 // The completion script and the man page come from the command tree:
 // bash completes a command and an option from the script, the man page
 // names every command, and `cmake --install` puts both beside the binary

@@ -1,4 +1,5 @@
 #include "rampart/compare/case/inertial_rates.hpp"
+#include "rampart/compare/core/messages.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -107,7 +108,7 @@ void print_loading_rate(const Case& c, const std::string& scene) {
       scene == "wall" ? "wall.velocity" : "biaxial.platen_velocity";
   const std::string inertial_key = scene + ".inertial_number";
   const double I = c.get_double(inertial_key);
-  if (!(I > 0)) return;
+  if (!(I > 0) || quiet()) return;
   std::fprintf(stderr,
                "rampart: %s speed about %s m/s from %s = %s (set on the "
                "%s sample)\n",

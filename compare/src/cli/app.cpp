@@ -9,6 +9,7 @@
 #include "cli/supervisor.hpp"
 #include "cli/version_text.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/core/output.hpp"
 
 namespace rampart::cli {
@@ -50,6 +51,12 @@ Cli::Cli()
                         "the release, the commit and build, and the versions "
                         "of Box2D, CGAL, SuiteSparse, GLPK and Ipopt");
   app_.require_subcommand(1);
+  // --quiet anywhere on the line: the subcommands pass it up.
+  app_.add_flag_callback(
+      "-q,--quiet", [] { rampart::compare::set_quiet(true); },
+      "say nothing but warnings, errors and what was asked for (no progress, "
+      "no predicted time, no 'wrote')");
+  app_.fallthrough();
   commands_ = add_commands(app_);
 }
 

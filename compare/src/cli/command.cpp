@@ -1,4 +1,5 @@
 #include "cli/command.hpp"
+#include "rampart/compare/core/messages.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -187,7 +188,8 @@ void report(const nlohmann::json& summary, const fs::path& dir, bool json,
   for (const nlohmann::json& w : warnings)
     std::cerr << "rampart: warning [" << w.value("code", "")
               << "]: " << w.value("message", "") << "\n";
-  std::cerr << "rampart: wrote " << dir.string() << "/ (summary.json)\n";
+  if (!compare::quiet())
+    std::cerr << "rampart: wrote " << dir.string() << "/ (summary.json)\n";
   if (strict && !warnings.empty())
     throw rc::WarningsError(std::to_string(warnings.size()) + " warning" +
                             (warnings.size() == 1 ? "" : "s") +

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/case_options.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "cli/commands.hpp"
 #include "rampart/compare/pipeline/compare_job.hpp"
 #include "rampart/compare/pipeline/scene_plan.hpp"
@@ -41,7 +42,7 @@ void run_compare(const CompareArgs& a) {
       [&] { return compare::plan_compare_job(c, dir, o); },
       [&] {
         const nlohmann::json summary = compare::run_compare_job(c, dir, o);
-        std::cerr << "rampart: report: " << (dir / "report.html").string()
+        if (!compare::quiet()) std::cerr << "rampart: report: " << (dir / "report.html").string()
                   << "\n";
         report(summary, dir, a.json, a.strict);
       });

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/case/default_case.hpp"
 #include "rampart/compare/pipeline/run_scene.hpp"
 #include "rampart/compare/pipeline/scene_plan.hpp"
@@ -38,7 +39,7 @@ void run_case(const RunArgs& a) {
       [&] {
         const nlohmann::json s = compare::run_scene(c, dir);
         if (s.value("scene", "") == "compare")
-          std::cerr << "rampart: report: " << (dir / "report.html").string()
+          if (!compare::quiet()) std::cerr << "rampart: report: " << (dir / "report.html").string()
                     << "\n";
         report(s, dir, a.json, a.strict);
       });

@@ -98,7 +98,12 @@ std::optional<std::string> unknown_name(const CLI::App& root, int argc,
     if (token == "--") break;
     if (looks_like_option(token)) {
       const std::string name = token.substr(0, token.find('='));
-      const CLI::Option* option = app->get_option_no_throw(name);
+      // An option of the command, or of a parent (every command passes
+      // options up: --quiet belongs to the root).
+      const CLI::Option* option = nullptr;
+      for (const CLI::App* a = app; a != nullptr && option == nullptr;
+           a = a->get_parent())
+        option = a->get_option_no_throw(name);
       if (option == nullptr) {
         const std::vector<std::string> near =
             nearest_names(name, option_names(*app));

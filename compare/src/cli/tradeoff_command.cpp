@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/tradeoff/tradeoff.hpp"
 
 namespace rampart::cli {
@@ -27,7 +28,7 @@ void run_tradeoff(const TradeoffArgs& a) {
       [&] { return compare::plan_tradeoff(c, a.options); },
       [&] {
         report(compare::run_tradeoff(c, dir, a.options), dir, a.json, a.strict);
-        std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string()
+        if (!compare::quiet()) std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string()
                   << "\n";
       });
 }

@@ -1,4 +1,5 @@
 #include "rampart/compare/core/run_time_model.hpp"
+#include "rampart/compare/core/messages.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +74,7 @@ std::string RunTimeEstimate::text() const {
 }
 
 void print_predicted_time(const ScenePlan& plan, const std::string& scene) {
+  if (quiet()) return;
   for (const PlanCost& c : plan.cost)
     if (c.name == "predicted_seconds")
       std::fprintf(stderr, "rampart: %s run time predicted %s\n", scene.c_str(),

@@ -1,4 +1,5 @@
 #include "jobs/scene_groups.hpp"
+#include "rampart/compare/core/messages.hpp"
 
 #include <unistd.h>
 
@@ -47,6 +48,7 @@ void ProgressLine::operator()(double fraction, long steps,
                               const std::string& detail) {
   // A fraction past 1, infinite or NaN (a travel too short to divide by)
   // counts as done: the 10 % step below must always get past it.
+  if (quiet()) return;
   fraction = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : 1.0;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)

@@ -1,4 +1,5 @@
 #include "rampart/compare/study/sweep.hpp"
+#include "rampart/compare/core/messages.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -323,7 +324,8 @@ json run_sweep(const Study& study, const fs::path& out,
       left = ", ~" +
              duration_text(elapsed * (cost_todo - cost_done) / cost_done) +
              " left";
-    std::fprintf(stderr, "rampart: sweep %zu/%zu done, %zu failed%s\n", done,
+    if (!quiet())
+      std::fprintf(stderr, "rampart: sweep %zu/%zu done, %zu failed%s\n", done,
                  total, failed, left.c_str());
   };
   progress();
