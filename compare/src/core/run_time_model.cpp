@@ -94,6 +94,18 @@ double us_per_particle_step(std::string_view shape, bool falling,
   return at_1000 * std::pow(std::max(particles, 1.0) / 1000.0, cost->exponent);
 }
 
+SettledCosts settled_costs(std::string_view shape, double particles,
+                           const dem::SceneDem& dem) {
+  const dem::Stepping setup = dem.setup_stepping();
+  const dem::Stepping test = dem.test_stepping();
+  return {us_per_particle_step(shape, false, particles,
+                               setup.velocity_iterations,
+                               setup.position_iterations),
+          us_per_particle_step(shape, false, particles,
+                               test.velocity_iterations,
+                               test.position_iterations)};
+}
+
 double deposition_steps(double particles, double d, double width,
                         double gravity, double dt, dem::DepositionRest rest) {
   const double bounding_area = particles * std::numbers::pi * d * d / 4.0;

@@ -124,7 +124,6 @@ RunTimeEstimate biaxial_run_time(const Case& c,
   const double d = nominal_particle_size(c);
   const double Wc = o.biaxial.width_particles * d;
   const dem::Stepping setup = o.dem.setup_stepping();
-  const dem::Stepping test = o.dem.test_stepping();
   RunTimeEstimate e;
   if (!in_situ)
     e.stages.push_back(
@@ -133,12 +132,8 @@ RunTimeEstimate biaxial_run_time(const Case& c,
                           o.dem.deposition_rest),
          particles, us_per_particle_step(shape, true, particles)});
   // The set-up's stages at its own iterations, the test at the test's.
-  const double settled =
-      us_per_particle_step(shape, false, particles, setup.velocity_iterations,
-                           setup.position_iterations);
-  const double tested =
-      us_per_particle_step(shape, false, particles, test.velocity_iterations,
-                           test.position_iterations);
+  const SettledCosts costs = settled_costs(shape, particles, o.dem);
+  const double settled = costs.setup, tested = costs.test;
   const double ramp = static_cast<double>(o.ramp.changes) *
                       static_cast<double>(o.ramp.steps_between);
   e.stages.push_back({"ramp", in_situ ? ramp : 2 * ramp, particles, settled});

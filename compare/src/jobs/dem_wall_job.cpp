@@ -133,7 +133,6 @@ RunTimeEstimate wall_run_time(const Case& c, const dem::WallSceneOptions& o,
   const double d = nominal_particle_size(c);
   const double W = o.wall.width_ratio * o.wall.height_particles * d;
   const dem::Stepping setup = o.dem.setup_stepping();
-  const dem::Stepping test = o.dem.test_stepping();
   RunTimeEstimate e;
   if (!in_situ)
     e.stages.push_back(
@@ -142,12 +141,8 @@ RunTimeEstimate wall_run_time(const Case& c, const dem::WallSceneOptions& o,
                           o.dem.deposition_rest),
          particles, us_per_particle_step(shape, true, particles)});
   // The set-up's stages at its own iterations, the test at the test's.
-  const double settled =
-      us_per_particle_step(shape, false, particles, setup.velocity_iterations,
-                           setup.position_iterations);
-  const double tested =
-      us_per_particle_step(shape, false, particles, test.velocity_iterations,
-                           test.position_iterations);
+  const SettledCosts costs = settled_costs(shape, particles, o.dem);
+  const double settled = costs.setup, tested = costs.test;
   e.stages.push_back({"ramp",
                       static_cast<double>(o.ramp.changes) *
                           static_cast<double>(o.ramp.steps_between),

@@ -60,6 +60,16 @@ double us_per_particle_step(std::string_view shape, bool falling,
                             double particles, int velocity_iterations = 8,
                             int position_iterations = 3);
 
+// The settled cost per particle-step (µs) of a scene's set-up stages (the
+// ramps, the confinement) and of its test (the wall's motion, the
+// shearing), each at its own iterations (dem.setup_* and dem.*).
+struct SettledCosts {
+  double setup = 0;
+  double test = 0;
+};
+SettledCosts settled_costs(std::string_view shape, double particles,
+                           const dem::SceneDem& dem);
+
 // The steps of a deposition of `particles` of size d into a container
 // `width` wide under `gravity` at time step dt: the free fall from the top
 // of the drop column, and the measured settling after it under the rest
