@@ -566,7 +566,7 @@ TEST(CaseFile, QuantitiesWithUnitsConvertToTheFieldsUnit) {
 
 // The fast preset loads at a target inertial number only where the case
 // leaves the loading rate out, ranked like its other fields: its set-up
-// keeps the source's step with the height rest rule.
+// is the source's (step, iterations and rest rule).
 TEST(CaseFile, FastPresetSetsTheLoadingRateTheCaseLeavesOut) {
   const Case wall = load_case_string("[dem]\npreset = \"fast\"\n");
   // The set-up's step is the balanced preset's (the schema's default).
@@ -574,7 +574,7 @@ TEST(CaseFile, FastPresetSetsTheLoadingRateTheCaseLeavesOut) {
             load_case_string("").get_double("dem.dt"));
   EXPECT_EQ(wall.get_int("dem.setup_velocity_iterations"), 8);
   EXPECT_EQ(wall.get_int("dem.setup_position_iterations"), 3);
-  EXPECT_EQ(wall.get_string("dem.deposition_rest"), "height");
+  EXPECT_EQ(wall.get_string("dem.deposition_rest"), "speed");
   EXPECT_DOUBLE_EQ(wall.get_double("wall.inertial_number"), 5e-4);
   // v = I H0 sqrt(g H0 / 2) / d = 5e-4 x 20 x sqrt(0.1 x 20 / 2) / 1.
   EXPECT_NEAR(wall.get_double("wall.velocity"), 0.01, 1e-12);

@@ -130,7 +130,7 @@ std::vector<FieldSpec> build_schema() {
     integer("packing.imc.tries_per_seed", 10, in(1, kIntMax), "-; move attempts per seed before the next one"),
     real("packing.imc.tolerance", 0.0, at_least(0), "-; stop once the discrepancy drops to it"),
 
-    text("dem.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset, for the fields the case leaves out: balanced is the source's protocol (dt 1/60 s, 8 and 3 iterations, the speeds of the case); fast sets up as balanced with deposition_rest = height, then tests at dt 1/30 s, 4 and 2 iterations and inertial number 5e-4 (docs/tradeoffs.md); accurate runs at 1/120 s, 16 and 6"),
+    text("dem.preset", "balanced", one_of({"fast", "balanced", "accurate"}), "speed-accuracy preset, for the fields the case leaves out: balanced is the source's protocol (dt 1/60 s, 8 and 3 iterations, the speeds of the case); fast sets up as balanced, then tests at dt 1/30 s, 4 and 2 iterations and inertial number 5e-4 (docs/tradeoffs.md); accurate runs at 1/120 s, 16 and 6"),
     real("dem.dt", 0.0166667, in(1e-5, 0.1), "s; time step"),
     integer("dem.velocity_iterations", 8, in(1, 1000), "-; Box2D velocity iterations per step"),
     integer("dem.position_iterations", 3, in(1, 1000), "-; Box2D position iterations per step"),

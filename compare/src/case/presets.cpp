@@ -20,10 +20,12 @@ std::vector<PresetValue> preset_values(std::string_view group,
                                        std::string_view name) {
   using V = std::vector<PresetValue>;
   if (group == "dem") {
-    // fast: the set-up as the source steps it (a coarser step deposits a
-    // denser sample) ending at the height rest rule, the test at twice
-    // the step and half the iterations, loaded at inertial number
-    // kFastInertialNumber (docs/tradeoffs.md, "Presets at full scale").
+    // fast: the set-up exactly as the source's (a coarser step deposits
+    // a denser sample; the height rest rule left loose samples moving
+    // into a confinement ten times as long: docs/benchmarks.md), the test
+    // at twice the step and half the iterations, loaded at inertial
+    // number kFastInertialNumber (docs/tradeoffs.md, "Presets at full
+    // scale").
     if (name == "fast")
       return V{{"dem.dt", 1.0 / 30.0},
                {"dem.velocity_iterations", std::int64_t{4}},
@@ -31,7 +33,6 @@ std::vector<PresetValue> preset_values(std::string_view group,
                {"dem.setup_dt", kSourceDt},
                {"dem.setup_velocity_iterations", std::int64_t{8}},
                {"dem.setup_position_iterations", std::int64_t{3}},
-               {"dem.deposition_rest", std::string("height")},
                {"wall.inertial_number", kFastInertialNumber, "wall.velocity"},
                {"biaxial.inertial_number", kFastInertialNumber,
                 "biaxial.platen_velocity"}};

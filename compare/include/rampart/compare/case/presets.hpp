@@ -2,10 +2,9 @@
 // each names values for a few fields, used for every one of them the case
 // file and --set leave out. "balanced" is the schema's defaults, the
 // source's protocol. DEM "fast" is the protocol validated at full scale
-// against it (docs/tradeoffs.md, "Presets at full scale"): the set-up at
-// the source's step with the height rest rule, then the test at twice the
-// time step, half the iterations and the loading rate of a target
-// inertial number. DEM "accurate" halves the step and doubles the
+// against it (docs/tradeoffs.md, "Presets at full scale"): the source's
+// set-up, then the test at twice the time step, half the iterations and
+// the loading rate of a target inertial number. DEM "accurate" halves the step and doubles the
 // iterations of the whole run. DLO "fast" uses a quarter of the nodes,
 // "accurate" four times.
 #pragma once
