@@ -79,7 +79,8 @@ TEST(RunTimeModel, AQuickWallsStagesTakeThePredictedSteps) {
       out.string();
   const rampart_test::CliRun r = rampart_test::rampart(args);
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("rampart: wall run time predicted about"),
+  EXPECT_NE(r.out.find("rampart: wall (seed 1, tan dw 0.00) run time "
+                       "predicted about"),
             std::string::npos)
       << r.out;
   const nlohmann::json s = rampart_test::read_json(out / "summary.json");

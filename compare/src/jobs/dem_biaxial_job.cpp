@@ -187,8 +187,9 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   dem::BiaxialScene scene(o,
                           biaxial_backfill_from_case(c, o, &backfill_summary));
   print_loading_rate(c, "biaxial");
-  print_predicted_time(plan, "biaxial");
-  ProgressLine progress("biaxial");
+  const std::string label = run_label(c, "biaxial");
+  print_predicted_time(plan, label);
+  ProgressLine progress(label);
   scene.set_progress([&progress](const dem::BiaxialRow& row, double f) {
     if (row.step == 0) progress.start();
     char detail[80];

@@ -194,8 +194,9 @@ nlohmann::json run_dem_wall_job(const Case& c,
   nlohmann::json backfill_summary;
   dem::WallScene scene(o, wall_backfill_from_case(c, o, &backfill_summary));
   print_loading_rate(c, "wall");
-  print_predicted_time(plan, "wall");
-  ProgressLine progress("wall");
+  const std::string label = run_label(c, "wall");
+  print_predicted_time(plan, label);
+  ProgressLine progress(label);
   scene.set_progress([&progress](const dem::WallRow& row, double f) {
     if (row.step == 0) progress.start();
     char detail[64];

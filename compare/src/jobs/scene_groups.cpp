@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 
@@ -37,10 +38,34 @@ void read_scene_groups(const Case& c, dem::SceneParticles* p,
   dem->compact = c.get_bool("dem.compact");
 }
 
-ProgressLine::ProgressLine(std::string scene)
-    : scene_(std::move(scene)),
+namespace {
+
+// Progress lines alive in this process (a comparison runs its seeds on
+// threads side by side).
+std::atomic<int> g_progress_lines{0};
+
+}  // namespace
+
+std::string run_label(const Case& c, const std::string& scene) {
+  char buf[96];
+  if (scene == "wall")
+    std::snprintf(buf, sizeof buf, "wall (seed %lld, tan dw %.2f)",
+                  static_cast<long long>(c.get_int("scene.seed")),
+                  c.get_double("wall.friction"));
+  else
+    std::snprintf(buf, sizeof buf, "%s (seed %lld)", scene.c_str(),
+                  static_cast<long long>(c.get_int("scene.seed")));
+  return buf;
+}
+
+ProgressLine::ProgressLine(std::string label)
+    : scene_(std::move(label)),
       terminal_(isatty(fileno(stderr)) != 0),
-      start_(std::chrono::steady_clock::now()) {}
+      start_(std::chrono::steady_clock::now()) {
+  ++g_progress_lines;
+}
+
+ProgressLine::~ProgressLine() { --g_progress_lines; }
 
 void ProgressLine::start() { start_ = std::chrono::steady_clock::now(); }
 
@@ -57,7 +82,7 @@ void ProgressLine::operator()(double fraction, long steps,
       steps > 0 ? 1e3 * elapsed / static_cast<double>(steps) : 0.0;
   const double left =
       fraction > 0 ? std::max(0.0, elapsed * (1 - fraction) / fraction) : 0.0;
-  if (terminal_) {
+  if (terminal_ && g_progress_lines.load() == 1) {
     const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 30);
     std::fprintf(stderr, "\r[%-30s] %s  %.2f ms/step  %.0f s left ",
                  std::string(static_cast<std::size_t>(filled), '#').c_str(),

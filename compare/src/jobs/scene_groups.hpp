@@ -16,12 +16,21 @@ namespace rampart::compare {
 void read_scene_groups(const Case& c, dem::SceneParticles* particles,
                        dem::ScenePacking* packing, dem::SceneDem* dem);
 
+// What names one run among others running beside it (a comparison's
+// seeds and wall frictions): "wall (seed 2, tan dw 0.30)", "biaxial (seed
+// 1)". Progress and the predicted time carry it.
+std::string run_label(const Case& c, const std::string& scene);
+
 // Progress on stderr (docs/user-guide.md): a bar redrawn in place on a
-// terminal, else a plain line every 10 % of the run. `detail` is the
-// scene's own part ("d/H 0.0123  K 2.31").
+// terminal while it is the only progress line of the process, else a
+// plain line every 10 % of the run (so runs side by side never draw over
+// each other). `detail` is the scene's own part ("d/H 0.0123  K 2.31").
 class ProgressLine {
  public:
-  explicit ProgressLine(std::string scene);
+  explicit ProgressLine(std::string label);
+  ~ProgressLine();
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
   // Restarts the clock (the motion's first row, not deposition).
   void start();
   void operator()(double fraction, long steps, const std::string& detail);
