@@ -34,16 +34,6 @@ TEST(RunTimeModel, DepositionIsTheFreeFallAndHalfAgain) {
             std::ceil(1.25 * fall));
 }
 
-// A settled stage's cost follows 1 + the solver's iterations (8 and 3 the
-// calibration's); the fall's does not.
-TEST(RunTimeModel, ASettledStagesCostFollowsTheIterations) {
-  const double calibrated = us_per_particle_step("dodecagon", false, 2000);
-  EXPECT_DOUBLE_EQ(us_per_particle_step("dodecagon", false, 2000, 4, 2),
-                   calibrated * 7.0 / 12.0);
-  EXPECT_DOUBLE_EQ(us_per_particle_step("dodecagon", true, 2000, 4, 2),
-                   us_per_particle_step("dodecagon", true, 2000));
-}
-
 TEST(RunTimeModel, ThePlansPredictionIsItsStagesSum) {
   const Case c = load_case_string("[scene]\nkind = \"wall\"\n",
                                   {"wall.height_particles=8"});

@@ -82,28 +82,12 @@ void print_predicted_time(const ScenePlan& plan, const std::string& scene) {
 }
 
 double us_per_particle_step(std::string_view shape, bool falling,
-                            double particles, int velocity_iterations,
-                            int position_iterations) {
+                            double particles) {
   const ShapeCost* cost = &kCosts[1];
   for (const ShapeCost& c : kCosts)
     if (c.shape == shape) cost = &c;
-  const double at_1000 =
-      falling ? cost->falling
-              : cost->settled *
-                    (1.0 + velocity_iterations + position_iterations) / 12.0;
+  const double at_1000 = falling ? cost->falling : cost->settled;
   return at_1000 * std::pow(std::max(particles, 1.0) / 1000.0, cost->exponent);
-}
-
-SettledCosts settled_costs(std::string_view shape, double particles,
-                           const dem::SceneDem& dem) {
-  const dem::Stepping setup = dem.setup_stepping();
-  const dem::Stepping test = dem.test_stepping();
-  return {us_per_particle_step(shape, false, particles,
-                               setup.velocity_iterations,
-                               setup.position_iterations),
-          us_per_particle_step(shape, false, particles,
-                               test.velocity_iterations,
-                               test.position_iterations)};
 }
 
 double deposition_steps(double particles, double d, double width,

@@ -131,9 +131,7 @@ RunTimeEstimate biaxial_run_time(const Case& c,
          deposition_steps(particles, d, Wc, o.dem.gravity, setup.dt,
                           o.dem.deposition_rest),
          particles, us_per_particle_step(shape, true, particles)});
-  // The set-up's stages at its own iterations, the test at the test's.
-  const SettledCosts costs = settled_costs(shape, particles, o.dem);
-  const double settled = costs.setup, tested = costs.test;
+  const double settled = us_per_particle_step(shape, false, particles);
   const double ramp = static_cast<double>(o.ramp.changes) *
                       static_cast<double>(o.ramp.steps_between);
   e.stages.push_back({"ramp", in_situ ? ramp : 2 * ramp, particles, settled});
@@ -141,7 +139,7 @@ RunTimeEstimate biaxial_run_time(const Case& c,
                       kConfineStepsPerSize * 2.0 * o.biaxial.width_particles +
                           static_cast<double>(o.biaxial.confinement_hold),
                       particles, settled});
-  e.stages.push_back({"shear", shear_steps, particles, tested});
+  e.stages.push_back({"shear", shear_steps, particles, settled});
   return e;
 }
 

@@ -140,14 +140,12 @@ RunTimeEstimate wall_run_time(const Case& c, const dem::WallSceneOptions& o,
          deposition_steps(particles, d, W, o.dem.gravity, setup.dt,
                           o.dem.deposition_rest),
          particles, us_per_particle_step(shape, true, particles)});
-  // The set-up's stages at its own iterations, the test at the test's.
-  const SettledCosts costs = settled_costs(shape, particles, o.dem);
-  const double settled = costs.setup, tested = costs.test;
+  const double settled = us_per_particle_step(shape, false, particles);
   e.stages.push_back({"ramp",
                       static_cast<double>(o.ramp.changes) *
                           static_cast<double>(o.ramp.steps_between),
                       particles, settled});
-  e.stages.push_back({"motion", motion_steps, particles, tested});
+  e.stages.push_back({"motion", motion_steps, particles, settled});
   return e;
 }
 

@@ -15,12 +15,13 @@
 //   motion    the wall's travel, or the shearing: exact.
 //
 // Each stage's cost per particle-step is the shape's, measured on the
-// compacted scenes of this machine at Box2D's 8 velocity and 3 position
-// iterations; a settled stage's cost scales with 1 + the iterations (the
-// solver's passes over every contact), the fall's hardly at all (its
-// contacts are few). Another machine scales all of them by one factor,
-// which the run's own stages (summary.json "stages") give. The set-up
-// stages step as dem.setup_* says, the test as dem.dt and its iterations.
+// compacted scenes of this machine. It does not depend on the solver's
+// iterations: the full-size wall's motion at 1/30 s cost 2.91 µs per
+// particle-step at 4 and 2 iterations and 2.79 at 8 and 3 (paired, the
+// same within the noise; Box2D's step is its collision and island
+// set-up more than its iterations). Another machine scales all of them
+// by one factor, which the run's own stages (summary.json "stages") give.
+// The set-up stages take their steps at dem.setup_dt, the test at dem.dt.
 #pragma once
 
 #include <string>
@@ -57,18 +58,7 @@ void print_predicted_time(const ScenePlan& plan, const std::string& scene);
 // "dodecagon", "hexagon", "ngon", "voronoi") in a stage of an assembly of
 // `particles`: the fall (`falling`) or a settled, compacted assembly.
 double us_per_particle_step(std::string_view shape, bool falling,
-                            double particles, int velocity_iterations = 8,
-                            int position_iterations = 3);
-
-// The settled cost per particle-step (µs) of a scene's set-up stages (the
-// ramps, the confinement) and of its test (the wall's motion, the
-// shearing), each at its own iterations (dem.setup_* and dem.*).
-struct SettledCosts {
-  double setup = 0;
-  double test = 0;
-};
-SettledCosts settled_costs(std::string_view shape, double particles,
-                           const dem::SceneDem& dem);
+                            double particles);
 
 // The steps of a deposition of `particles` of size d into a container
 // `width` wide under `gravity` at time step dt: the free fall from the top
