@@ -230,8 +230,8 @@ DepositionSummary deposit(const packing::ParticleList& particles,
       height_sum = 0.0;
       in_window = 0;
       const double change = std::abs(mean - previous_mean);
-      const bool steady = have_previous &&
-                          change < o.rest_height_change * s.particle_size;
+      const bool steady =
+          have_previous && change < o.rest_height_change * s.particle_size;
       previous_mean = mean;
       have_previous = true;
       if (steady) {

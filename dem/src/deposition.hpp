@@ -57,7 +57,7 @@ struct DepositionOptions {
   DepositionRest rest = DepositionRest::kSpeed;
   double rest_window = 5.0;          // s of simulated time, > 0
   double rest_height_change = 0.01;  // fraction of d, > 0
-  long max_steps = 200000;      // step limit
+  long max_steps = 200000;           // step limit
 
   bool validate(Invalid* why = nullptr) const;
 };

@@ -91,8 +91,7 @@ bool DepositionOptions::validate(Invalid* why) const {
   if (!positive(rest_window))
     return refuse(why, "rest_window", rest_window, "must be > 0 s");
   if (!positive(rest_height_change))
-    return refuse(why, "rest_height_change", rest_height_change,
-                  "must be > 0");
+    return refuse(why, "rest_height_change", rest_height_change, "must be > 0");
   if (max_steps < 1) return refuse(why, "max_steps", max_steps, "must be >= 1");
   return true;
 }

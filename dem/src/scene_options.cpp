@@ -91,13 +91,11 @@ bool validate_scene_groups(const SceneParticles& particles,
   if (dem.setup_dt != 0.0 && !in(dem.setup_dt, 1e-5, 0.1))
     return refuse(why, "dem.setup_dt", dem.setup_dt,
                   "must be 0 (as dem.dt) or in [1e-5, 0.1] s");
-  if (dem.setup_velocity_iterations < 0 ||
-      dem.setup_velocity_iterations > 1000)
+  if (dem.setup_velocity_iterations < 0 || dem.setup_velocity_iterations > 1000)
     return refuse(why, "dem.setup_velocity_iterations",
                   dem.setup_velocity_iterations,
                   "must be 0 (as dem.velocity_iterations) or in [1, 1000]");
-  if (dem.setup_position_iterations < 0 ||
-      dem.setup_position_iterations > 1000)
+  if (dem.setup_position_iterations < 0 || dem.setup_position_iterations > 1000)
     return refuse(why, "dem.setup_position_iterations",
                   dem.setup_position_iterations,
                   "must be 0 (as dem.position_iterations) or in [1, 1000]");

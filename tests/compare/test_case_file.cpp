@@ -1,11 +1,10 @@
 #include <gtest/gtest.h>
-
-#include <cmath>
-#include <numbers>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -535,9 +534,9 @@ TEST(CaseFile, QuantitiesWithUnitsConvertToTheFieldsUnit) {
   EXPECT_DOUBLE_EQ(c.get_double("dlo.phi"), 0.5 * 180.0 / std::numbers::pi);
   EXPECT_DOUBLE_EQ(c.get_double("design.surcharge"), 2.5);  // kept in kPa
   EXPECT_DOUBLE_EQ(c.get_double("design.unit_weight"), 18.0);
-  const Case set = load_case_string(
-      "", {"biaxial.confining_pressure=0.2kPa", "dlo.phi=30 deg",
-           "wall.velocity=\"6 mm/s\""});
+  const Case set =
+      load_case_string("", {"biaxial.confining_pressure=0.2kPa",
+                            "dlo.phi=30 deg", "wall.velocity=\"6 mm/s\""});
   EXPECT_DOUBLE_EQ(set.get_double("biaxial.confining_pressure"), 200.0);
   EXPECT_DOUBLE_EQ(set.get_double("dlo.phi"), 30.0);
   EXPECT_DOUBLE_EQ(set.get_double("wall.velocity"), 0.006);
@@ -591,8 +590,8 @@ TEST(CaseFile, FastPresetSetsTheLoadingRateTheCaseLeavesOut) {
       load_case_string("[wall]\nvelocity = 0.006\n", {"dem.preset=fast"});
   EXPECT_DOUBLE_EQ(replaced.get_double("wall.inertial_number"), 5e-4);
   EXPECT_NEAR(replaced.get_double("wall.velocity"), 0.01, 1e-12);
-  const Case speed_wins = load_case_string(
-      "", {"dem.preset=fast", "wall.velocity=0.004"});
+  const Case speed_wins =
+      load_case_string("", {"dem.preset=fast", "wall.velocity=0.004"});
   EXPECT_DOUBLE_EQ(speed_wins.get_double("wall.velocity"), 0.004);
   EXPECT_EQ(speed_wins.get_double("wall.inertial_number"), 0.0);
   // A biaxial case: the platen's rate, not the wall's. v = I H sqrt(p /

@@ -57,7 +57,8 @@ TEST(Cli, UnknownNamesAreNamedWithTheNearest) {
       << option.out;
   // A renamed option: pack's seed generator is --seed-kind (--seeds counts
   // backfills in compare and bench tradeoff).
-  const CliRun renamed = rampart("pack --domain 10 10 --seeds halton --count 9");
+  const CliRun renamed =
+      rampart("pack --domain 10 10 --seeds halton --count 9");
   EXPECT_NE(renamed.out.find("unknown option --seeds; did you mean "
                              "--seed-kind or --seed?"),
             std::string::npos)
@@ -84,7 +85,8 @@ TEST(Cli, QuietSaysOnlyWarningsAndErrors) {
   const std::string wall =
       "dem wall --case " + std::string(RAMPART_SOURCE_DIR) +
       "/cases/wall.toml --set wall.height_particles=4 --set wall.travel=0.005 "
-      "--set output.snapshots=[] --out " + out.string() + " --force";
+      "--set output.snapshots=[] --out " +
+      out.string() + " --force";
   const CliRun loud = rampart(wall);
   ASSERT_EQ(loud.code, 0) << loud.out;
   EXPECT_NE(loud.out.find("rampart: wrote"), std::string::npos);
@@ -112,9 +114,7 @@ TEST(Cli, CompletionManPageAndInstall) {
             std::string::npos);
   const fs::path dir = fresh_dir("completion");
   fs::create_directories(dir);
-  {
-    std::ofstream(dir / "rampart.bash") << script.out;
-  }
+  { std::ofstream(dir / "rampart.bash") << script.out; }
   auto complete = [&](const std::string& words, int cword) {
     const std::string cmd =
         "bash -c 'source " + (dir / "rampart.bash").string() +
@@ -131,9 +131,9 @@ TEST(Cli, CompletionManPageAndInstall) {
   EXPECT_EQ(complete("rampart com", 1), "compare completion");
   const CliRun man = rampart("man");
   ASSERT_EQ(man.code, 0);
-  for (const char* part : {".TH RAMPART 1", ".SS \"rampart dem wall\"",
-                           ".SS \"rampart dlo footing\"", "\\-\\-case",
-                           ".SH EXIT STATUS"})
+  for (const char* part :
+       {".TH RAMPART 1", ".SS \"rampart dem wall\"",
+        ".SS \"rampart dlo footing\"", "\\-\\-case", ".SH EXIT STATUS"})
     EXPECT_NE(man.out.find(part), std::string::npos) << part;
   const fs::path prefix = dir / "prefix";
   const std::string install =
@@ -208,7 +208,8 @@ TEST(Cli, PackRejectsInvalidValuesNamingTheOption) {
     EXPECT_FALSE(fs::exists(d / "packing.json")) << args;
   }
   EXPECT_EQ(
-      rampart("pack --domain 10 10 --count 5 --seed-kind hexagonal --out /tmp/x")
+      rampart(
+          "pack --domain 10 10 --count 5 --seed-kind hexagonal --out /tmp/x")
           .code,
       2);
 }

@@ -42,12 +42,12 @@ TEST(RunTimeModel, ThePlansPredictionIsItsStagesSum) {
   // deposit + ramp + motion, each steps x particles x the shape's cost.
   const double n = plan.cost_of("particles");
   const double d = 1.0, W = 4 * 8 * d;
-  const double expected = 1e-6 * n *
-                          (deposition_steps(n, d, W, 0.1, 0.0166667,
-                                            dem::DepositionRest::kSpeed) *
-                               us_per_particle_step("dodecagon", true, n) +
-                           (300 + plan.cost_of("motion_steps")) *
-                               us_per_particle_step("dodecagon", false, n));
+  const double expected =
+      1e-6 * n *
+      (deposition_steps(n, d, W, 0.1, 0.0166667, dem::DepositionRest::kSpeed) *
+           us_per_particle_step("dodecagon", true, n) +
+       (300 + plan.cost_of("motion_steps")) *
+           us_per_particle_step("dodecagon", false, n));
   EXPECT_NEAR(predicted, expected, 1e-9 * expected);
   EXPECT_GT(us_per_particle_step("dodecagon", false, n),
             us_per_particle_step("disc", false, n));

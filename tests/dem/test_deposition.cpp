@@ -125,8 +125,8 @@ TEST(Deposition, HeightRestRuleEndsOnThePileTheSpeedRuleReaches) {
   std::printf(
       "[ info ] height rule alone: %s after %ld steps, mean centre %.4f d; "
       "speed rule: %ld steps, %.4f d; either: %ld steps\n",
-      termination_name(height), height_steps, by_height, speed_steps,
-      by_speed, either_steps);
+      termination_name(height), height_steps, by_height, speed_steps, by_speed,
+      either_steps);
 }
 
 // Max particle displacement of an in-situ packing (cells placed where

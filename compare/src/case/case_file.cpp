@@ -280,8 +280,8 @@ void apply_override(Case& c, const std::string& assignment) {
   if (field->type() == FieldType::kDouble &&
       (node == nullptr || node->is_string())) {
     // `--set biaxial.confining_pressure=10kPa` or `="10 kPa"`.
-    const std::string text = node ? std::string(**node->as_string())
-                                  : std::string(raw);
+    const std::string text =
+        node ? std::string(**node->as_string()) : std::string(raw);
     std::string why;
     if (const std::optional<double> q = parse_quantity(text, *field, &why)) {
       set_checked(c, *field, *q, at);

@@ -1,10 +1,10 @@
 #include "rampart/compare/case/inertial_rates.hpp"
-#include "rampart/compare/core/messages.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/dem/inertial_number.hpp"
 

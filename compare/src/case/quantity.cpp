@@ -17,20 +17,34 @@ struct Unit {
 // Base units: m, Pa, N/m, deg, s, m/s, m/s2, kg/m3, N/m3.
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr std::array kUnits = {
-    Unit{"m", "a length", 1.0},           Unit{"mm", "a length", 1e-3},
-    Unit{"cm", "a length", 1e-2},         Unit{"km", "a length", 1e3},
-    Unit{"Pa", "a stress", 1.0},          Unit{"kPa", "a stress", 1e3},
-    Unit{"MPa", "a stress", 1e6},         Unit{"GPa", "a stress", 1e9},
-    Unit{"N/m2", "a stress", 1.0},        Unit{"kN/m2", "a stress", 1e3},
-    Unit{"N/m", "a force per metre", 1.0}, Unit{"kN/m", "a force per metre", 1e3},
-    Unit{"MN/m", "a force per metre", 1e6}, Unit{"deg", "an angle", 1.0},
-    Unit{"rad", "an angle", kDegPerRad},  Unit{"s", "a time", 1.0},
-    Unit{"ms", "a time", 1e-3},           Unit{"min", "a time", 60.0},
-    Unit{"h", "a time", 3600.0},          Unit{"m/s", "a speed", 1.0},
-    Unit{"mm/s", "a speed", 1e-3},        Unit{"cm/s", "a speed", 1e-2},
-    Unit{"m/s2", "an acceleration", 1.0}, Unit{"kg/m3", "a density", 1.0},
-    Unit{"t/m3", "a density", 1e3},       Unit{"g/cm3", "a density", 1e3},
-    Unit{"N/m3", "a unit weight", 1.0},   Unit{"kN/m3", "a unit weight", 1e3},
+    Unit{"m", "a length", 1.0},
+    Unit{"mm", "a length", 1e-3},
+    Unit{"cm", "a length", 1e-2},
+    Unit{"km", "a length", 1e3},
+    Unit{"Pa", "a stress", 1.0},
+    Unit{"kPa", "a stress", 1e3},
+    Unit{"MPa", "a stress", 1e6},
+    Unit{"GPa", "a stress", 1e9},
+    Unit{"N/m2", "a stress", 1.0},
+    Unit{"kN/m2", "a stress", 1e3},
+    Unit{"N/m", "a force per metre", 1.0},
+    Unit{"kN/m", "a force per metre", 1e3},
+    Unit{"MN/m", "a force per metre", 1e6},
+    Unit{"deg", "an angle", 1.0},
+    Unit{"rad", "an angle", kDegPerRad},
+    Unit{"s", "a time", 1.0},
+    Unit{"ms", "a time", 1e-3},
+    Unit{"min", "a time", 60.0},
+    Unit{"h", "a time", 3600.0},
+    Unit{"m/s", "a speed", 1.0},
+    Unit{"mm/s", "a speed", 1e-3},
+    Unit{"cm/s", "a speed", 1e-2},
+    Unit{"m/s2", "an acceleration", 1.0},
+    Unit{"kg/m3", "a density", 1.0},
+    Unit{"t/m3", "a density", 1e3},
+    Unit{"g/cm3", "a density", 1e3},
+    Unit{"N/m3", "a unit weight", 1.0},
+    Unit{"kN/m3", "a unit weight", 1e3},
 };
 
 const Unit* find_unit(std::string_view name) {
@@ -40,8 +54,10 @@ const Unit* find_unit(std::string_view name) {
 }
 
 std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -55,8 +71,7 @@ std::string_view field_unit(const FieldSpec& field) {
 }
 
 std::optional<double> parse_quantity(std::string_view text,
-                                     const FieldSpec& field,
-                                     std::string* why) {
+                                     const FieldSpec& field, std::string* why) {
   const std::string key(field.key);
   const std::string_view own = field_unit(field);
   text = trimmed(text);

@@ -1,5 +1,4 @@
 #include "cli/command.hpp"
-#include "rampart/compare/core/messages.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,6 +6,7 @@
 #include <sstream>
 
 #include "rampart/compare/case/default_case.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/core/output.hpp"
 
 namespace rampart::cli {

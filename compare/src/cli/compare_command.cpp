@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "cli/case_options.hpp"
-#include "rampart/compare/core/messages.hpp"
 #include "cli/commands.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/pipeline/compare_job.hpp"
 #include "rampart/compare/pipeline/scene_plan.hpp"
 
@@ -42,8 +42,9 @@ void run_compare(const CompareArgs& a) {
       [&] { return compare::plan_compare_job(c, dir, o); },
       [&] {
         const nlohmann::json summary = compare::run_compare_job(c, dir, o);
-        if (!compare::quiet()) std::cerr << "rampart: report: " << (dir / "report.html").string()
-                  << "\n";
+        if (!compare::quiet())
+          std::cerr << "rampart: report: " << (dir / "report.html").string()
+                    << "\n";
         report(summary, dir, a.json, a.strict);
       });
 }
@@ -68,8 +69,10 @@ Command add_compare_command(CLI::App& app) {
   add_strict_flag(cmd, &a->strict);
   add_dry_run_flag(cmd, &a->dry_run);
   add_force_flag(cmd, &a->force);
-  return {cmd, [a] { return error_dir(a->out, a->dry_run); },
-          [a] { run_compare(*a); }};
+  return {cmd,
+          [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_compare(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

@@ -12,7 +12,8 @@ Command add_dem_biaxial_command(CLI::App& dem) {
   CLI::App* biaxial = dem.add_subcommand(
       "biaxial", "biaxial DEM test: series.csv, summary.json");
   add_case_file_options(biaxial, a.get());
-  return {biaxial, [a] { return error_dir(a->out, a->dry_run); },
+  return {biaxial,
+          [a] { return error_dir(a->out, a->dry_run); },
           [a] {
             compare::Case c =
                 compare::load_case_file(a->case_path, a->overrides);
@@ -25,7 +26,8 @@ Command add_dem_biaxial_command(CLI::App& dem) {
                   report(compare::run_dem_biaxial_job(c, a->out), a->out,
                          a->json, a->strict);
                 });
-          }};
+          },
+          {}};
 }
 
 }  // namespace rampart::cli

@@ -28,7 +28,8 @@ Command add_biaxial_study_command(CLI::App& dem) {
   add_json_flag(study, &a->json);
   add_strict_flag(study, &a->strict);
   add_dry_run_flag(study, &a->dry_run);
-  return {study, [a] { return error_dir(a->out, a->dry_run); },
+  return {study,
+          [a] { return error_dir(a->out, a->dry_run); },
           [a] {
             const std::vector<std::filesystem::path> runs(a->runs.begin(),
                                                           a->runs.end());
@@ -39,7 +40,8 @@ Command add_biaxial_study_command(CLI::App& dem) {
                   report(compare::run_biaxial_study(runs, a->out), a->out,
                          a->json, a->strict);
                 });
-          }};
+          },
+          {}};
 }
 
 }  // namespace rampart::cli

@@ -13,7 +13,8 @@ Command add_dem_wall_command(CLI::App& dem) {
       "wall",
       "retaining-wall DEM test: series.csv, summary.json, snapshots.json");
   add_case_file_options(wall, a.get());
-  return {wall, [a] { return error_dir(a->out, a->dry_run); },
+  return {wall,
+          [a] { return error_dir(a->out, a->dry_run); },
           [a] {
             compare::Case c =
                 compare::load_case_file(a->case_path, a->overrides);
@@ -26,7 +27,8 @@ Command add_dem_wall_command(CLI::App& dem) {
                   report(compare::run_dem_wall_job(c, a->out), a->out, a->json,
                          a->strict);
                 });
-          }};
+          },
+          {}};
 }
 
 }  // namespace rampart::cli

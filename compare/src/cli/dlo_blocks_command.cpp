@@ -49,8 +49,10 @@ Command add_dlo_blocks_command(CLI::App& dlo) {
   add_strict_flag(blocks, &a->strict);
   add_dry_run_flag(blocks, &a->dry_run);
   add_force_flag(blocks, &a->force);
-  return {blocks, [a] { return error_dir(a->out, a->dry_run); },
-          [a] { run_dlo_blocks(*a); }};
+  return {blocks,
+          [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_dlo_blocks(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

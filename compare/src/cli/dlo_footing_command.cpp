@@ -47,8 +47,10 @@ Command add_dlo_footing_command(CLI::App& dlo) {
   add_strict_flag(footing, &a->strict);
   add_dry_run_flag(footing, &a->dry_run);
   add_force_flag(footing, &a->force);
-  return {footing, [a] { return error_dir(a->out, a->dry_run); },
-          [a] { run_dlo_footing(*a); }};
+  return {footing,
+          [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_dlo_footing(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

@@ -71,8 +71,10 @@ Command add_dlo_wall_command(CLI::App& dlo) {
   add_strict_flag(wall, &a->strict);
   add_dry_run_flag(wall, &a->dry_run);
   add_force_flag(wall, &a->force);
-  return {wall, [a] { return error_dir(a->out, a->dry_run); },
-          [a] { run_dlo_wall(*a); }};
+  return {wall,
+          [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_dlo_wall(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

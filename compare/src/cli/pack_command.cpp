@@ -49,8 +49,10 @@ Command add_pack_command(CLI::App& app) {
   add_strict_flag(pack, &a->strict);
   add_dry_run_flag(pack, &a->dry_run);
   add_force_flag(pack, &a->force);
-  return {pack, [a] { return error_dir(a->out, a->dry_run); },
-          [a] { run_pack(*a); }};
+  return {pack,
+          [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_pack(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/case/default_case.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/pipeline/run_scene.hpp"
 #include "rampart/compare/pipeline/scene_plan.hpp"
 
@@ -39,8 +39,9 @@ void run_case(const RunArgs& a) {
       [&] {
         const nlohmann::json s = compare::run_scene(c, dir);
         if (s.value("scene", "") == "compare")
-          if (!compare::quiet()) std::cerr << "rampart: report: " << (dir / "report.html").string()
-                    << "\n";
+          if (!compare::quiet())
+            std::cerr << "rampart: report: " << (dir / "report.html").string()
+                      << "\n";
         report(s, dir, a.json, a.strict);
       });
 }
@@ -60,8 +61,10 @@ Command add_run_command(CLI::App& app) {
   add_strict_flag(run, &a->strict);
   add_dry_run_flag(run, &a->dry_run);
   add_force_flag(run, &a->force);
-  return {run, [a] { return error_dir(out_dir_of(*a), a->dry_run); },
-          [a] { run_case(*a); }};
+  return {run,
+          [a] { return error_dir(out_dir_of(*a), a->dry_run); },
+          [a] { run_case(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

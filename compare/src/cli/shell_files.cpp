@@ -71,7 +71,8 @@ std::string bash_completion(const CLI::App& root) {
   const std::vector<Node> all = commands(root);
   std::string paths;
   for (const Node& n : all)
-    if (!n.path.empty()) paths += (paths.empty() ? "" : "|") + ("\"" + n.path + "\"");
+    if (!n.path.empty())
+      paths += (paths.empty() ? "" : "|") + ("\"" + n.path + "\"");
   s << "      " << paths << ") path=\"$path $w\" ;;\n"
     << "    esac\n"
     << "  done\n"

@@ -27,15 +27,19 @@ Command add_completion_command(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"bash"}));
   // The lambda holds `shell`: the parser writes into it.
-  return {c, [] { return std::nullopt; },
-          [c, shell] { std::cout << bash_completion(root_of(c)); }, {}};
+  return {c,
+          [] { return std::nullopt; },
+          [c, shell] { std::cout << bash_completion(root_of(c)); },
+          {}};
 }
 
 Command add_man_command(CLI::App& app) {
   CLI::App* m = app.add_subcommand(
       "man", "print the man page (roff): rampart man | man -l -");
-  return {m, [] { return std::nullopt; },
-          [m] { std::cout << man_page(root_of(m)); }, {}};
+  return {m,
+          [] { return std::nullopt; },
+          [m] { std::cout << man_page(root_of(m)); },
+          {}};
 }
 
 }  // namespace rampart::cli

@@ -17,8 +17,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= n; ++i)
     for (std::size_t j = 1; j <= m; ++j) {
       const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                          d[i - 1][j - 1] + cost});
+      d[i][j] =
+          std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
@@ -44,7 +44,8 @@ std::string joined(const std::vector<std::string>& names) {
 
 std::vector<std::string> subcommand_names(const CLI::App& app) {
   std::vector<std::string> names;
-  for (const CLI::App* s : app.get_subcommands({})) names.push_back(s->get_name());
+  for (const CLI::App* s : app.get_subcommands({}))
+    names.push_back(s->get_name());
   return names;
 }
 
@@ -72,14 +73,15 @@ std::vector<std::string> nearest_names(
     while (common < name.size() && common < c.size() &&
            name[common] == c[common])
       ++common;
-    const bool prefix =
-        (name.size() >= 2 && common == name.size()) ||
-        (name.size() >= 5 && common + 1 == name.size() && c.size() > name.size());
+    const bool prefix = (name.size() >= 2 && common == name.size()) ||
+                        (name.size() >= 5 && common + 1 == name.size() &&
+                         c.size() > name.size());
     const std::size_t d = prefix ? 1 : edit_distance(name, c);
     if (prefix || d <= limit) scored.push_back({d, c});
   }
-  std::stable_sort(scored.begin(), scored.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(
+      scored.begin(), scored.end(),
+      [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::string> out;
   for (const auto& s : scored) {
     if (out.size() == 3) break;

@@ -85,8 +85,10 @@ Command add_theory_command(CLI::App& app) {
   theory->add_option("--fan-lines", a->table.net.fan_lines,
                      "characteristics in the wall-top fan (default 100)");
   theory->add_flag("--json", a->json, "print JSON instead of a table");
-  return {theory, [] { return std::optional<std::filesystem::path>(); },
-          [a] { run_theory(*a); }};
+  return {theory,
+          [] { return std::optional<std::filesystem::path>(); },
+          [a] { run_theory(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

@@ -28,8 +28,9 @@ void run_tradeoff(const TradeoffArgs& a) {
       [&] { return compare::plan_tradeoff(c, a.options); },
       [&] {
         report(compare::run_tradeoff(c, dir, a.options), dir, a.json, a.strict);
-        if (!compare::quiet()) std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string()
-                  << "\n";
+        if (!compare::quiet())
+          std::cerr << "rampart: tables: " << (dir / "tradeoff.md").string()
+                    << "\n";
       });
 }
 
@@ -58,8 +59,10 @@ Command add_tradeoff_command(CLI::App& bench) {
   add_json_flag(cmd, &a->json);
   add_strict_flag(cmd, &a->strict);
   add_dry_run_flag(cmd, &a->dry_run);
-  return {cmd, [a] { return error_dir(a->out, a->dry_run); },
-          [a] { run_tradeoff(*a); }};
+  return {cmd,
+          [a] { return error_dir(a->out, a->dry_run); },
+          [a] { run_tradeoff(*a); },
+          {}};
 }
 
 }  // namespace rampart::cli

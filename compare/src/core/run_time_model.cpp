@@ -1,10 +1,11 @@
 #include "rampart/compare/core/run_time_model.hpp"
-#include "rampart/compare/core/messages.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+
+#include "rampart/compare/core/messages.hpp"
 
 namespace rampart::compare {
 namespace {

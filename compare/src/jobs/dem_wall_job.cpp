@@ -135,11 +135,11 @@ RunTimeEstimate wall_run_time(const Case& c, const dem::WallSceneOptions& o,
   const dem::Stepping setup = o.dem.setup_stepping();
   RunTimeEstimate e;
   if (!in_situ)
-    e.stages.push_back(
-        {"deposit",
-         deposition_steps(particles, d, W, o.dem.gravity, setup.dt,
-                          o.dem.deposition_rest),
-         particles, us_per_particle_step(shape, true, particles)});
+    e.stages.push_back({"deposit",
+                        deposition_steps(particles, d, W, o.dem.gravity,
+                                         setup.dt, o.dem.deposition_rest),
+                        particles,
+                        us_per_particle_step(shape, true, particles)});
   const double settled = us_per_particle_step(shape, false, particles);
   e.stages.push_back({"ramp",
                       static_cast<double>(o.ramp.changes) *

@@ -1,5 +1,4 @@
 #include "jobs/scene_groups.hpp"
-#include "rampart/compare/core/messages.hpp"
 
 #include <unistd.h>
 
@@ -9,6 +8,7 @@
 #include <cstdio>
 
 #include "jobs/case_keys.hpp"
+#include "rampart/compare/core/messages.hpp"
 
 namespace rampart::compare {
 
@@ -29,8 +29,10 @@ void read_scene_groups(const Case& c, dem::SceneParticles* p,
   dem->velocity_iterations = int_field(c, "dem.velocity_iterations");
   dem->position_iterations = int_field(c, "dem.position_iterations");
   dem->setup_dt = c.get_double("dem.setup_dt");
-  dem->setup_velocity_iterations = int_field(c, "dem.setup_velocity_iterations");
-  dem->setup_position_iterations = int_field(c, "dem.setup_position_iterations");
+  dem->setup_velocity_iterations =
+      int_field(c, "dem.setup_velocity_iterations");
+  dem->setup_position_iterations =
+      int_field(c, "dem.setup_position_iterations");
   dem::parse_deposition_rest(c.get_string("dem.deposition_rest"),
                              &dem->deposition_rest);
   dem->gravity = c.get_double("dem.gravity");

@@ -1,5 +1,4 @@
 #include "rampart/compare/study/sweep.hpp"
-#include "rampart/compare/core/messages.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +13,7 @@
 #include "rampart/compare/biaxial/biaxial_study.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/folder_lock.hpp"
+#include "rampart/compare/core/messages.hpp"
 #include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "study/script_words.hpp"
@@ -326,7 +326,7 @@ json run_sweep(const Study& study, const fs::path& out,
              " left";
     if (!quiet())
       std::fprintf(stderr, "rampart: sweep %zu/%zu done, %zu failed%s\n", done,
-                 total, failed, left.c_str());
+                   total, failed, left.c_str());
   };
   progress();
   std::size_t not_started = 0;

@@ -56,9 +56,9 @@ struct Stepping {
 };
 
 struct SceneDem {
-  double dt = 1.0 / 60.0;              // s; [1e-5, 0.1]
-  int velocity_iterations = 8;         // [1, 1000]
-  int position_iterations = 3;         // [1, 1000]
+  double dt = 1.0 / 60.0;       // s; [1e-5, 0.1]
+  int velocity_iterations = 8;  // [1, 1000]
+  int position_iterations = 3;  // [1, 1000]
   // The set-up's stepping (deposit, ramps, the biaxial's confinement):
   // 0 = the same as the test's (dt and the iterations above), which
   // steps only the wall's motion or the biaxial's shearing. The deposited

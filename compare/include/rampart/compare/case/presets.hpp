@@ -4,9 +4,9 @@
 // source's protocol. DEM "fast" is the protocol validated at full scale
 // against it (docs/tradeoffs.md, "Presets at full scale"): the source's
 // set-up, then the test at twice the time step, half the iterations and
-// the loading rate of a target inertial number. DEM "accurate" halves the step and doubles the
-// iterations of the whole run. DLO "fast" uses a quarter of the nodes,
-// "accurate" four times.
+// the loading rate of a target inertial number. DEM "accurate" halves the step
+// and doubles the iterations of the whole run. DLO "fast" uses a quarter of the
+// nodes, "accurate" four times.
 #pragma once
 
 #include <set>

@@ -23,7 +23,6 @@ std::string_view field_unit(const FieldSpec& field);
 // reads, and with `why` empty when it does not start with a number (the
 // caller's type error then says what was expected).
 std::optional<double> parse_quantity(std::string_view text,
-                                     const FieldSpec& field,
-                                     std::string* why);
+                                     const FieldSpec& field, std::string* why);
 
 }  // namespace rampart::compare
