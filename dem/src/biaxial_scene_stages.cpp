@@ -323,11 +323,7 @@ RunStatus BiaxialScene::shear() {
                     std::to_string(shear_speed_) +
                     " m/s on the confined sample, outside (0, 0.1] m/s");
   const double v = shear_speed_;
-  // The test's stepping from here on (the set-up may have stepped
-  // otherwise: dem.setup_dt).
-  const Stepping test = options_.dem.test_stepping();
-  world_->set_stepping(test.dt, test.velocity_iterations,
-                       test.position_iterations);
+  use_test_stepping(world_.get(), options_.dem);
   const double dt = world_->options().dt;
   // Rows carry the platen stresses averaged over the steps since the
   // previous row (row 0: the confinement's last servo window).

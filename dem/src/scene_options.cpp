@@ -12,10 +12,6 @@ bool in(double v, double lo, double hi) {
 
 }  // namespace
 
-const char* deposition_rest_name(DepositionRest rest) {
-  return rest == DepositionRest::kHeight ? "height" : "speed";
-}
-
 bool parse_deposition_rest(const std::string& name, DepositionRest* rest) {
   if (name == "speed") {
     *rest = DepositionRest::kSpeed;

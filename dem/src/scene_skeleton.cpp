@@ -31,6 +31,12 @@ std::unique_ptr<World> make_scene_world(const SceneDem& dem,
   return std::make_unique<World>(wo);
 }
 
+void use_test_stepping(World* world, const SceneDem& dem) {
+  const Stepping test = dem.test_stepping();
+  world->set_stepping(test.dt, test.velocity_iterations,
+                      test.position_iterations);
+}
+
 double bounding_radius(const packing::ParticleShape& shape) {
   if (shape.kind == packing::ShapeKind::kDisc) return shape.radius;
   double r = 0.0;

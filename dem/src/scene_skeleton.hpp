@@ -90,6 +90,11 @@ std::unique_ptr<World> make_scene_world(const SceneDem& dem,
                                         const ScenePacking& packing,
                                         Invalid* why);
 
+// From the test's first step on (the wall's motion, the shearing): the
+// World steps at dem's test settings (the set-up may have stepped at
+// dem.setup_*).
+void use_test_stepping(World* world, const SceneDem& dem);
+
 // Largest distance of a shape's points from its pose origin (m).
 double bounding_radius(const packing::ParticleShape& shape);
 // Mean bounding-circle diameter (m); 0 for no particles.

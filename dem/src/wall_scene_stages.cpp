@@ -256,11 +256,7 @@ RunStatus WallScene::move_wall() {
   world_->set_friction(wall_, options_.wall.friction);
   const double dir = options_.wall.mode == WallMode::kPassive ? 1.0 : -1.0;
   const double travel = options_.wall.travel * W_;
-  // The test's stepping from here on (the set-up may have stepped
-  // otherwise: dem.setup_dt).
-  const Stepping test = options_.dem.test_stepping();
-  world_->set_stepping(test.dt, test.velocity_iterations,
-                       test.position_iterations);
+  use_test_stepping(world_.get(), options_.dem);
   const double dt = world_->options().dt;
   // Start of motion: reference poses for the snapshots, H0 for d/H.
   start_position_.assign(particles_.size(), Vec2{});

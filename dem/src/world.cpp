@@ -300,15 +300,14 @@ RunStatus World::step() {
   m.world->Step(static_cast<float>(m.options.dt), m.options.velocity_iterations,
                 m.options.position_iterations);
   m.last_dt = m.options.dt;
+  m.time += m.options.dt;
   if (!m.check_state(true, &message)) {
     RunStatus s = fail("step ");
     s.steps = 1;
     ++m.steps;
-    m.time += m.options.dt;
     return s;
   }
   ++m.steps;
-  m.time += m.options.dt;
   return {Termination::kCompleted, {}, 1};
 }
 

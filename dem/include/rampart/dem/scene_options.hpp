@@ -45,7 +45,6 @@ struct RampOptions {
 //           with a period of seconds) long after it stopped rearranging,
 //           and the speed rule waits for that to die out.
 enum class DepositionRest { kSpeed, kHeight };
-const char* deposition_rest_name(DepositionRest rest);  // "speed" | "height"
 bool parse_deposition_rest(const std::string& name, DepositionRest* rest);
 
 // A step's settings: time step and Box2D's solver iterations.
