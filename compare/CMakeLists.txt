@@ -97,6 +97,7 @@ add_library(rampart_cli STATIC
   src/cli/dlo_wall_command.cpp
   src/cli/dlo_blocks_command.cpp
   src/cli/dlo_footing_command.cpp
+  src/cli/command_names.cpp
   src/cli/suggest.cpp
   src/cli/shell_files.cpp
   src/cli/shell_files_command.cpp

@@ -17,6 +17,7 @@
 #include <system_error>
 #include <utility>
 
+#include "rampart/base/text.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/case/presets.hpp"
@@ -228,13 +229,6 @@ struct Walker {
   }
 };
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t");
-  return s.substr(first, last - first + 1);
-}
-
 // The single TOML value in `raw`, or nullptr (with `doc` keeping it alive).
 const toml::node* parse_toml_value(std::string_view raw, toml::table& doc) {
   try {
@@ -253,7 +247,7 @@ const toml::node* parse_toml_value(std::string_view raw, toml::table& doc) {
 void apply_override(Case& c, const std::string& assignment) {
   const std::string at = "--set: ";
   const auto eq = assignment.find('=');
-  const std::string key(trim(
+  const std::string key(trim_blanks(
       std::string_view(assignment).substr(0, std::min(eq, assignment.size()))));
   if (eq == std::string::npos || key.empty()) {
     // No key to blame: the option itself is at fault.
@@ -261,7 +255,7 @@ void apply_override(Case& c, const std::string& assignment) {
                      key.empty() ? "--set" : key);
   }
   const std::string_view raw =
-      trim(std::string_view(assignment).substr(eq + 1));
+      trim_blanks(std::string_view(assignment).substr(eq + 1));
   const FieldSpec* field = find_field(key);
   if (field == nullptr) {
     if (is_schema_table(key)) {
@@ -277,11 +271,10 @@ void apply_override(Case& c, const std::string& assignment) {
     set_checked(c, *field, std::string(raw), at);
     return;
   }
-  if (field->type() == FieldType::kDouble &&
-      (node == nullptr || node->is_string())) {
-    // `--set biaxial.confining_pressure=10kPa` or `="10 kPa"`.
-    const std::string text =
-        node ? std::string(**node->as_string()) : std::string(raw);
+  if (field->type() == FieldType::kDouble && node == nullptr) {
+    // `--set biaxial.confining_pressure=10kPa`, not TOML; a quoted
+    // `="10 kPa"` is a TOML string, which convert() reads as the file's.
+    const std::string text(raw);
     std::string why;
     if (const std::optional<double> q = parse_quantity(text, *field, &why)) {
       set_checked(c, *field, *q, at);
@@ -430,7 +423,7 @@ Case load_case_string(std::string_view text,
   std::set<std::string> overridden;
   for (const std::string& o : overrides)
     overridden.insert(
-        std::string(trim(std::string_view(o).substr(0, o.find('=')))));
+        std::string(trim_blanks(std::string_view(o).substr(0, o.find('=')))));
   apply_presets(c, given, overridden);
   apply_inertial_numbers(c, given, overridden);
   c.validate();

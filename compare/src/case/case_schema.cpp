@@ -462,4 +462,37 @@ std::string to_toml_literal(const FieldValue& value) {
   return std::visit(Visitor{}, value);
 }
 
+namespace {
+
+// A unit is a few characters ("m/s", "kN/m", "particle sizes"): a unit
+// alone is one short word, and a longer head before "; " is a sentence
+// with a semicolon in it.
+constexpr std::size_t kUnitChars = 16;
+
+bool doc_is_unit_alone(std::string_view doc) {
+  return doc.size() <= kUnitChars && doc.find(' ') == std::string_view::npos;
+}
+
+std::size_t unit_cut(std::string_view doc) {
+  const std::size_t cut = doc.find("; ");
+  return cut == std::string_view::npos || cut > kUnitChars
+             ? std::string_view::npos
+             : cut;
+}
+
+}  // namespace
+
+std::string_view FieldSpec::unit() const {
+  if (doc_is_unit_alone(doc)) return doc;
+  const std::size_t cut = unit_cut(doc);
+  return cut == std::string_view::npos ? std::string_view{}
+                                       : doc.substr(0, cut);
+}
+
+std::string_view FieldSpec::description() const {
+  if (doc_is_unit_alone(doc)) return {};
+  const std::size_t cut = unit_cut(doc);
+  return cut == std::string_view::npos ? doc : doc.substr(cut + 2);
+}
+
 }  // namespace rampart::compare

@@ -3,7 +3,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <numbers>
+
+#include "rampart/base/angles.hpp"
+#include "rampart/base/text.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -14,8 +16,8 @@ struct Unit {
   double factor;          // value in the kind's base unit per 1 of this
 };
 
-// Base units: m, Pa, N/m, deg, s, m/s, m/s2, kg/m3, N/m3.
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// Base units: m, Pa, N/m, deg, s, m/s, m/s2, kg/m3, N/m3. Radians go
+// through rampart::deg (angles.hpp), as every conversion of the project.
 constexpr std::array kUnits = {
     Unit{"m", "a length", 1.0},
     Unit{"mm", "a length", 1e-3},
@@ -31,7 +33,7 @@ constexpr std::array kUnits = {
     Unit{"kN/m", "a force per metre", 1e3},
     Unit{"MN/m", "a force per metre", 1e6},
     Unit{"deg", "an angle", 1.0},
-    Unit{"rad", "an angle", kDegPerRad},
+    Unit{"rad", "an angle", 0.0},  // no factor: converted by rampart::deg
     Unit{"s", "a time", 1.0},
     Unit{"ms", "a time", 1e-3},
     Unit{"min", "a time", 60.0},
@@ -53,28 +55,18 @@ const Unit* find_unit(std::string_view name) {
   return nullptr;
 }
 
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
-    s.remove_suffix(1);
-  return s;
-}
-
 }  // namespace
 
 std::string_view field_unit(const FieldSpec& field) {
-  std::string_view doc = field.doc;
-  const auto semicolon = doc.find(';');
-  const std::string_view first = trimmed(doc.substr(0, semicolon));
-  return find_unit(first) ? first : std::string_view{};
+  const std::string_view unit = field.unit();
+  return find_unit(unit) ? unit : std::string_view{};
 }
 
 std::optional<double> parse_quantity(std::string_view text,
                                      const FieldSpec& field, std::string* why) {
   const std::string key(field.key);
   const std::string_view own = field_unit(field);
-  text = trimmed(text);
+  text = trim_blanks(text);
   double number = 0.0;
   const auto [end, ec] =
       std::from_chars(text.data(), text.data() + text.size(), number);
@@ -83,7 +75,7 @@ std::optional<double> parse_quantity(std::string_view text,
     return std::nullopt;
   }
   const std::string_view unit_text =
-      trimmed(text.substr(static_cast<std::size_t>(end - text.data())));
+      trim_blanks(text.substr(static_cast<std::size_t>(end - text.data())));
   const Unit* unit = find_unit(unit_text);
   if (unit == nullptr) {
     *why = "\"" + std::string(unit_text) + "\" is not a unit rampart reads (" +
@@ -106,7 +98,9 @@ std::optional<double> parse_quantity(std::string_view text,
     *why = "expected a finite number";
     return std::nullopt;
   }
-  return number * unit->factor / target->factor;
+  const double base =
+      unit->name == "rad" ? rampart::deg(number) : number * unit->factor;
+  return base / target->factor;
 }
 
 }  // namespace rampart::compare

@@ -25,24 +25,6 @@ struct KeysArgs {
   bool json = false;
 };
 
-// A field's doc reads "unit; description" ("m/s; wall speed", "-; ..."
-// for a pure number) or is a description alone.
-struct DocParts {
-  std::string unit;
-  std::string description;
-};
-
-DocParts split_doc(std::string_view doc) {
-  // A unit alone ("kg/m3", "Pa"): one short word.
-  if (doc.size() <= 16 && doc.find(' ') == std::string_view::npos)
-    return {std::string(doc), ""};
-  const std::size_t cut = doc.find("; ");
-  // A unit is a few characters ("m/s", "kN/m", "particle sizes"); a
-  // longer head is a sentence with a semicolon in it.
-  if (cut == std::string_view::npos || cut > 16) return {"", std::string(doc)};
-  return {std::string(doc.substr(0, cut)), std::string(doc.substr(cut + 2))};
-}
-
 const char* type_name(rc::FieldType t) {
   switch (t) {
     case rc::FieldType::kBool:
@@ -67,14 +49,13 @@ void run_keys(const KeysArgs& a) {
   nlohmann::json all = nlohmann::json::array();
   for (const rc::FieldSpec& f : rc::case_schema()) {
     if (!selected(f, a.prefix)) continue;
-    const DocParts doc = split_doc(f.doc);
     const std::string rule = f.rule.describe();
     all.push_back({{"key", std::string(f.key)},
                    {"type", type_name(f.type())},
                    {"default", rc::to_toml_literal(f.default_value)},
-                   {"unit", doc.unit},
+                   {"unit", std::string(f.unit())},
                    {"rule", rule},
-                   {"description", doc.description}});
+                   {"description", std::string(f.description())}});
   }
   if (all.empty())
     throw compare::InputError(

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <vector>
 
+#include "cli/command_names.hpp"
 #include "rampart/base/version.hpp"
 
 namespace rampart::cli {
@@ -26,13 +27,6 @@ std::vector<Node> commands(const CLI::App& root) {
       };
   walk(root, "");
   return out;
-}
-
-std::vector<std::string> option_names(const CLI::App& app) {
-  std::vector<std::string> names;
-  for (const CLI::Option* o : app.get_options({}))
-    for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
-  return names;
 }
 
 std::string joined(const std::vector<std::string>& words) {
@@ -78,10 +72,8 @@ std::string bash_completion(const CLI::App& root) {
     << "  done\n"
     << "  case \"$path\" in\n";
   for (const Node& n : all) {
-    std::vector<std::string> words;
-    for (const CLI::App* sub : n.app->get_subcommands({}))
-      words.push_back(sub->get_name());
-    for (const std::string& o : option_names(*n.app)) words.push_back(o);
+    std::vector<std::string> words = subcommand_names(*n.app);
+    for (const std::string& o : option_names(*n.app, false)) words.push_back(o);
     s << "    \"" << n.path << "\") words=\"" << joined(words) << "\" ;;\n";
   }
   s << "  esac\n"

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <utility>
 
+#include "cli/command_names.hpp"
+
 namespace rampart::cli {
 namespace {
 
@@ -40,22 +42,6 @@ std::string joined(const std::vector<std::string>& names) {
     out += names[i];
   }
   return out;
-}
-
-std::vector<std::string> subcommand_names(const CLI::App& app) {
-  std::vector<std::string> names;
-  for (const CLI::App* s : app.get_subcommands({}))
-    names.push_back(s->get_name());
-  return names;
-}
-
-std::vector<std::string> option_names(const CLI::App& app) {
-  std::vector<std::string> names;
-  for (const CLI::Option* o : app.get_options({})) {
-    for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
-    for (const std::string& s : o->get_snames()) names.push_back("-" + s);
-  }
-  return names;
 }
 
 }  // namespace
@@ -108,7 +94,7 @@ std::optional<std::string> unknown_name(const CLI::App& root, int argc,
         option = a->get_option_no_throw(name);
       if (option == nullptr) {
         const std::vector<std::string> near =
-            nearest_names(name, option_names(*app));
+            nearest_names(name, option_names(*app, true));
         std::string message = path + ": unknown option " + name;
         message += near.empty() ? " (" + path + " --help lists them)"
                                 : "; did you mean " + joined(near) + "?";

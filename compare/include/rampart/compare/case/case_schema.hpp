@@ -64,6 +64,11 @@ struct FieldSpec {
   std::string_view table() const { return key.substr(0, key.rfind('.')); }
   // "bins" for "packing.imc.bins".
   std::string_view name() const { return key.substr(key.rfind('.') + 1); }
+  // The doc reads "unit; description" ("m/s; wall speed", "-; ..." for a
+  // pure number), a unit alone ("Pa") or a description alone: its two
+  // parts, either empty when the doc has none.
+  std::string_view unit() const;
+  std::string_view description() const;
 };
 
 // Every field, in the order tables and keys are written out.

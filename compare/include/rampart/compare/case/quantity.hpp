@@ -1,8 +1,8 @@
 // Values given with a unit in case files and --set: "10 kPa", "2 m",
 // "30 deg", "0.5 rad", "20 kN/m3". The number is converted to the unit the
-// field is kept in (the first word of its description in the schema,
-// before the ';': "Pa", "m", "deg", ...); a unit of another kind, or a
-// field without one, is refused naming the field.
+// field is kept in (its schema unit, FieldSpec::unit: "Pa", "m", "deg",
+// ...); a unit of another kind, or a field without one, is refused naming
+// the field.
 #pragma once
 
 #include <optional>
