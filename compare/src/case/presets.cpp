@@ -36,11 +36,11 @@ std::vector<PresetValue> preset_values(std::string_view group,
                {"wall.inertial_number", kFastInertialNumber, "wall.velocity"},
                {"biaxial.inertial_number", kFastInertialNumber,
                 "biaxial.platen_velocity"}};
-    // accurate: half the step and twice the iterations, the whole run.
     if (name == "balanced")
       return V{{"dem.dt", kSourceDt},
                {"dem.velocity_iterations", std::int64_t{8}},
                {"dem.position_iterations", std::int64_t{3}}};
+    // accurate: half the step and twice the iterations, the whole run.
     if (name == "accurate")
       return V{{"dem.dt", 1.0 / 120.0},
                {"dem.velocity_iterations", std::int64_t{16}},

@@ -16,8 +16,10 @@ namespace {
 // deposited at a higher friction, took 1.2).
 constexpr double kSettleFraction = 0.5;
 // The same under the height rule (dem.deposition_rest = "height"), which
-// ends when the pile's mean height stops moving: measured on strength
-// tests at scaling ratio 40 (docs/benchmarks.md, "Run-time model").
+// ends when the pile's mean height stops moving: the two ratio-40
+// strength tests it ended settled for 0.14 and 0.21 of their 4104-step
+// free fall (4685 and 4985 steps; docs/benchmarks.md, "Biaxial test"), a
+// quarter rounding them up.
 constexpr double kHeightSettleFraction = 0.25;
 
 // The deposition's drop column (dem/src/deposition.hpp): it starts this

@@ -61,7 +61,7 @@ std::string run_label(const Case& c, const std::string& scene) {
 }
 
 ProgressLine::ProgressLine(std::string label)
-    : scene_(std::move(label)),
+    : label_(std::move(label)),
       terminal_(isatty(fileno(stderr)) != 0),
       start_(std::chrono::steady_clock::now()) {
   ++g_progress_lines;
@@ -93,7 +93,7 @@ void ProgressLine::operator()(double fraction, long steps,
   } else if (fraction >= next_) {
     std::fprintf(
         stderr, "rampart: %s %3.0f %%  %s  %.2f ms/step  %.0f s left\n",
-        scene_.c_str(), 100 * fraction, detail.c_str(), ms_per_step, left);
+        label_.c_str(), 100 * fraction, detail.c_str(), ms_per_step, left);
     next_ = 0.1 * (std::floor(fraction * 10 + 1e-9) + 1);
   }
 }

@@ -36,7 +36,7 @@ class ProgressLine {
   void operator()(double fraction, long steps, const std::string& detail);
 
  private:
-  std::string scene_;
+  std::string label_;
   bool terminal_;
   std::chrono::steady_clock::time_point start_;
   double next_ = 0.1;
