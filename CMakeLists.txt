@@ -45,7 +45,8 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-find_package(GTest REQUIRED)
+# The tests need GoogleTest; the demo does not (`make test` installs it).
+find_package(GTest)
 
 add_subdirectory(base)
 add_subdirectory(packing)
@@ -55,6 +56,11 @@ add_subdirectory(theory)
 add_subdirectory(compare)
 add_subdirectory(bench)
 
-enable_testing()
-add_subdirectory(tests)
+if(GTest_FOUND)
+  enable_testing()
+  add_subdirectory(tests)
+else()
+  message(STATUS "rampart: no GoogleTest found; the tests are not built "
+                 "(`make test` installs what they need)")
+endif()
 add_subdirectory(fuzz)

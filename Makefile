@@ -6,23 +6,31 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEMO_CASE ?= cases/compare.toml
 DEMO_OUT ?= out/demo
 
-# Debian 12 packages the build and the tests need.
-APT_PACKAGES := g++ cmake make pkg-config clang-format universal-ctags \
+# Debian 12 packages the demo needs: the compiler, CMake and the libraries
+# the rampart binary links.
+DEMO_PACKAGES := g++ cmake make pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev \
   libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev \
-  libcairo2-dev chromium libopenmpi-dev openmpi-bin \
-  slurmctld slurmd slurm-client munge \
-  clang-14 libclang-rt-14-dev
+  libcairo2-dev
+# What only the tests and checks add: GoogleTest, the format and function
+# length checks, the report renderer (Chromium), MPI and Slurm for the
+# parameter studies, clang for the fuzz targets, VTK to read the ParaView
+# files back. With them installed, the build also makes the tests and
+# `rampart sweep --mpi`.
+TEST_PACKAGES := libgtest-dev clang-format universal-ctags chromium \
+  libopenmpi-dev openmpi-bin slurmctld slurmd slurm-client munge \
+  clang-14 libclang-rt-14-dev python3-vtk9
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps build test test-sanitize fuzz demo bench format format-check clean
+.PHONY: deps deps-demo configure build test test-sanitize fuzz demo bench format format-check clean
 
-# Installs only what is missing, so a second run does no reinstall.
-deps:
+# Installs only what is missing of the packages given, so a second run does
+# no reinstall.
+define install_missing
 	@missing=""; \
-	for p in $(APT_PACKAGES); do \
+	for p in $(1); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -32,11 +40,21 @@ deps:
 	else \
 	  echo "dependencies present"; \
 	fi
+endef
 
-$(BUILD_DIR)/CMakeCache.txt:
+deps-demo:
+	$(call install_missing,$(DEMO_PACKAGES))
+
+deps:
+	$(call install_missing,$(DEMO_PACKAGES) $(TEST_PACKAGES))
+
+# Configured on every build (a second configure takes a few seconds), so
+# that a build folder made by `make demo` finds the test packages `make
+# test` installed after it.
+configure:
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
 
-build: deps $(BUILD_DIR)/CMakeCache.txt
+build: deps configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 test: build
@@ -72,7 +90,8 @@ test-sanitize: deps $(SANITIZE_DIR)/CMakeCache.txt
 fuzz: deps
 	fuzz/run_campaign.sh $(FUZZ_RUNS)
 
-demo: build
+demo: deps-demo configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target rampart
 	$(BUILD_DIR)/rampart run $(DEMO_CASE) --out $(DEMO_OUT)
 	@echo "demo report: $(DEMO_OUT)/report.html (and summary.json, comparison.csv, K_vs_dH.png/pdf/svg)"
 

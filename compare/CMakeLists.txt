@@ -4,8 +4,18 @@
 # it; tests/architecture/check_rooms.cmake enforces the order (see
 # docs/architecture.md).
 
-# Debian's OpenMPI, for `rampart sweep --mpi`.
-find_package(MPI REQUIRED COMPONENTS CXX)
+# Debian's OpenMPI, for `rampart sweep --mpi`: optional, so that the demo
+# builds without it (`make test` installs it); without it, --mpi says how to
+# get it and exits 2.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  set(RAMPART_SWEEP_MPI_SOURCE src/study/sweep_mpi.cpp)
+else()
+  message(STATUS "rampart: no MPI found; `rampart sweep --mpi` is not built "
+                 "(Debian: apt install libopenmpi-dev openmpi-bin)")
+  set(RAMPART_SWEEP_MPI_SOURCE src/study/sweep_mpi_absent.cpp)
+endif()
+set(RAMPART_WITH_MPI ${MPI_CXX_FOUND} PARENT_SCOPE)
 
 # The built-in default case is cases/compare.toml, embedded at configure
 # time (re-run when the file changes).
@@ -63,7 +73,7 @@ add_library(rampart_compare STATIC
   src/study/study.cpp
   src/study/study_report.cpp
   src/study/sweep.cpp
-  src/study/sweep_mpi.cpp
+  ${RAMPART_SWEEP_MPI_SOURCE}
   src/tradeoff/tradeoff.cpp
   src/tradeoff/tradeoff_knobs.cpp
   src/tradeoff/tradeoff_plan.cpp
@@ -75,7 +85,10 @@ target_include_directories(rampart_compare
 target_link_libraries(rampart_compare
   PUBLIC rampart_base rampart_packing rampart_dem rampart_dlo rampart_theory
          nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO MPI::MPI_CXX)
+  PRIVATE PkgConfig::TOMLPP PkgConfig::CAIRO)
+if(MPI_CXX_FOUND)
+  target_link_libraries(rampart_compare PRIVATE MPI::MPI_CXX)
+endif()
 
 # The command line as a library, so the CLI fuzz target (fuzz/) builds the
 # very parser `rampart` runs; the executable is main.cpp over it.

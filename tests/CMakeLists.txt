@@ -56,7 +56,13 @@ target_include_directories(test_compare PRIVATE ${CMAKE_SOURCE_DIR}/compare/src)
 
 # Parameter studies: local, resumed, MPI ranks and Slurm shards.
 rampart_test(test_sweep sweep compare/test_sweep.cpp)
+if(RAMPART_WITH_MPI)
+  set(RAMPART_TEST_MPI 1)
+else()
+  set(RAMPART_TEST_MPI 0)
+endif()
 target_compile_definitions(test_sweep PRIVATE
+  RAMPART_WITH_MPI=${RAMPART_TEST_MPI}
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
   RAMPART_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_sweep rampart)

@@ -25,8 +25,9 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_NE(v.out.find("rampart 0."), std::string::npos);
   // What a result is repeated with: the commit and build, and the
   // libraries the numbers come from.
-  for (const char* part : {"(commit ", " build)", "Box2D 2.4", "CGAL 5.",
-                           "SuiteSparse ", "CHOLMOD ", "GLPK ", "Ipopt "})
+  for (const char* part :
+       {"(commit ", " build)", "Box2D 2.4", "CGAL 5.", "SuiteSparse ",
+        "CHOLMOD ", "GLPK ", "Ipopt ", "MPI "})
     EXPECT_NE(v.out.find(part), std::string::npos) << part << "\n" << v.out;
   const CliRun h = rampart("--help");
   EXPECT_EQ(h.code, 0);
@@ -699,8 +700,11 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
        {"too_few_seeds", "critical_state_not_reached", "small_backfill",
         "design_delta_assumed", "design_geometry_assumed"})
     EXPECT_TRUE(codes.count(code)) << code << " in " << s["warnings"].dump();
-  for (const auto& w : s["warnings"])
-    if (w["code"] == "too_few_seeds") EXPECT_EQ(w["seeds"], 2);
+  for (const auto& w : s["warnings"]) {
+    if (w["code"] == "too_few_seeds") {
+      EXPECT_EQ(w["seeds"], 2);
+    }
+  }
   EXPECT_NE(r.out.find("rampart: warning [too_few_seeds]"), std::string::npos);
   EXPECT_NE(read_text(d / "report.html").find("validity warning"),
             std::string::npos);

@@ -175,6 +175,7 @@ TEST(Sweep, AKilledStudyResumesToTheUninterruptedTable) {
 // run. Slurm shards 0/3, 1/3, 2/3 and --collect: the same again; the
 // emitted array script names the shards and resources.
 TEST(Sweep, MpiRanksAndSlurmShardsGiveTheLocalTable) {
+  if (!RAMPART_WITH_MPI) GTEST_SKIP() << "built without MPI";
   const fs::path d = study_dir("mpi", kEight);
   const std::string study = (d / "study.toml").string();
   ASSERT_EQ(rampart("sweep " + study + " --out " + (d / "local").string()).code,
@@ -216,6 +217,7 @@ TEST(Sweep, MpiRanksAndSlurmShardsGiveTheLocalTable) {
 // out-of-memory killer) is handed out again: the study completes with
 // every case done and the local table.
 TEST(Sweep, MpiHandsOutAKilledRunAgain) {
+  if (!RAMPART_WITH_MPI) GTEST_SKIP() << "built without MPI";
   const fs::path d = study_dir("mpi_kill", kEight);
   const std::string study = (d / "study.toml").string();
   ASSERT_EQ(rampart("sweep " + study + " --out " + (d / "local").string()).code,

@@ -2,6 +2,7 @@
 
 #include "rampart/base/git_commit.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/study/sweep_mpi.hpp"
 #include "rampart/dem/library_version.hpp"
 #include "rampart/dlo/library_versions.hpp"
 #include "rampart/packing/library_version.hpp"
@@ -15,7 +16,8 @@ std::string version_text() {
          rampart::kGitCommit + ", " + build + " build)\nBox2D " +
          dem::box2d_version() + ", CGAL " + packing::cgal_version() +
          ", SuiteSparse " + dlo::suitesparse_version() + ", GLPK " +
-         dlo::glpk_version() + ", Ipopt " + dlo::ipopt_version();
+         dlo::glpk_version() + ", Ipopt " + dlo::ipopt_version() + ", MPI " +
+         compare::mpi_library_version();
 }
 
 }  // namespace rampart::cli

@@ -203,4 +203,14 @@ json run_sweep_mpi(const Study& study, const fs::path& out, bool retry_failed,
   return result;
 }
 
+// Allowed before MPI_Init (MPI 3.0, 8.1.1); the text's first part names the
+// library and its version, the rest its build.
+std::string mpi_library_version() {
+  char text[MPI_MAX_LIBRARY_VERSION_STRING];
+  int length = 0;
+  MPI_Get_library_version(text, &length);
+  const std::string all(text, static_cast<std::size_t>(length));
+  return all.substr(0, all.find_first_of(",\n"));
+}
+
 }  // namespace rampart::compare

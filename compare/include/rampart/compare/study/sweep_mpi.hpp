@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "rampart/compare/study/study.hpp"
 #include "rampart/compare/study/sweep.hpp"
@@ -22,5 +23,9 @@ namespace rampart::compare {
 nlohmann::json run_sweep_mpi(const Study& study,
                              const std::filesystem::path& out,
                              bool retry_failed, const CaseRunner& run);
+
+// The MPI library this rampart was built with ("Open MPI v4.1.4"), or
+// "none (sweep --mpi unavailable)" in a build made without MPI.
+std::string mpi_library_version();
 
 }  // namespace rampart::compare
