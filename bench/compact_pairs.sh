@@ -18,7 +18,7 @@ for seed in $(seq "$seeds"); do
   for compact in false true; do
     run="$out/seed_${seed}_compact_$compact"
     "$bin" dem wall --case cases/wall.toml --set wall.height_particles=10 \
-      --set wall.travel=0.05 --set scene.seed="$seed" \
+      --set wall.travel_dH=0.2 --set scene.seed="$seed" \
       --set dem.compact="$compact" --set 'output.snapshots=[]' \
       --out "$run" --force >/dev/null 2>&1
     python3 - "$run/summary.json" "$seed" "$compact" >>"$csv" <<'PY'

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/extremes_long}
 bin=build/rampart
 mkdir -p "$out"
-wall="dem wall --case cases/wall.toml --set wall.height_particles=4 --set wall.travel=0.03"
+wall="dem wall --case cases/wall.toml --set wall.height_particles=4 --set wall.travel_dH=0.12"
 
 field() {  # field NAME FILE: a number or boolean of a summary.json
   grep -o "\"$1\": [^,}]*" "$2" 2>/dev/null | head -1 | sed 's/.*: //'

@@ -39,7 +39,7 @@ for shape in disc dodecagon hexagon voronoi; do
     run="$out/wall_${shape}_$h"
     # shellcheck disable=SC2046
     "$bin" dem wall --case cases/wall.toml $(shape_sets "$shape") \
-      --set wall.height_particles="$h" --set wall.travel=0.05 \
+      --set wall.height_particles="$h" --set wall.travel_dH=0.2 \
       --set 'output.snapshots=[]' --out "$run" --force >/dev/null 2>&1
     record wall "$shape" "$h" "$run"
   done

@@ -41,7 +41,7 @@ cp "$out/reference/study.csv" "$out/reference.csv"
 # copies of it at once (Box2D runs share caches and memory bandwidth).
 one_case() {
   "$bin" run cases/wall.toml --set wall.height_particles=6 \
-    --set wall.travel=0.03 --set wall.friction=0.3 --out "$out/ceiling_$1" \
+    --set wall.travel_dH=0.12 --set wall.friction=0.3 --out "$out/ceiling_$1" \
     >/dev/null 2>&1
 }
 t0=$(date +%s.%N); one_case a; t1=$(date +%s.%N)

@@ -11,7 +11,7 @@ repeats=${1:-3}
 out=${2:-out/work_on_demand}
 bin=build/rampart
 mkdir -p "$out"
-wall=(dem wall --case cases/wall.toml --set wall.height_particles=8 --set wall.travel=0.05)
+wall=(dem wall --case cases/wall.toml --set wall.height_particles=8 --set wall.travel_dH=0.2)
 seconds() { grep -o '"seconds": [^,}]*' "$1/summary.json" | sed 's/.*: //'; }
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 full="" bare=""

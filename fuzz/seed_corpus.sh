@@ -23,7 +23,8 @@ python3 -c "print('x = '+'{a = '*1000+'1'+'}'*1000)" > "$corpus/case_loader/repr
 seed_case seeds_uint32_max '[scene]\nkind = "compare"\n[compare]\nseeds = 4294967295\n'
 seed_case seeds_1e9 '[scene]\nkind = "compare"\n[compare]\nseeds = 1000000000\n'
 seed_case seeds_float '[compare]\nseeds = 1e9\n'
-seed_case travel_1e-300 '[scene]\nkind = "wall"\n[wall]\ntravel = 1e-300\n'
+seed_case travel_1e-300 '[scene]\nkind = "wall"\n[wall]\ntravel_dH = 1e-300\n'
+seed_case retired_travel '[scene]\nkind = "wall"\n[wall]\ntravel = 0.05\n'
 seed_case dt_subnormal '[scene]\nkind = "wall"\n[dem]\ndt = 5e-324\n'
 seed_case velocity_subnormal '[scene]\nkind = "wall"\n[wall]\nvelocity = 5e-324\n'
 seed_case platen_velocity_subnormal '[scene]\nkind = "biaxial"\n[biaxial]\nplaten_velocity = 5e-324\n'
@@ -56,12 +57,12 @@ for f in "$root"/cases/studies/*.toml "$root"/bench/*.toml; do
 done
 seed_study() { printf '%b' "$2" > "$corpus/study_loader/repro_$1.toml"; }
 head='[study]\nbase = "../wall.toml"\n'
-seed_study set_string "${head}set = \"wall.travel=0.03\"\n"
+seed_study set_string "${head}set = \"wall.travel_dH=0.12\"\n"
 seed_study slurm_time_int "${head}[slurm]\ntime = 30\n"
 seed_study report_x_int "${head}[report]\nx = 3\n"
 seed_study slurm_partition_newline "${head}[slurm]\npartition = \"short\\\\n#SBATCH --uid=0\"\n"
 # After the study axis-product bound lands:
-seed_study axes_product_1e12 "${head}[[axis]]\nkey = \"wall.friction\"\nfrom = 0.0\nto = 0.5\ncount = 1000000\n[[axis]]\nkey = \"wall.travel\"\nfrom = 0.01\nto = 0.05\ncount = 1000000\n"
+seed_study axes_product_1e12 "${head}[[axis]]\nkey = \"wall.friction\"\nfrom = 0.0\nto = 0.5\ncount = 1000000\n[[axis]]\nkey = \"wall.travel_dH\"\nfrom = 0.04\nto = 0.2\ncount = 1000000\n"
 seed_study axis_count_huge "${head}[[axis]]\nkey = \"scene.seed\"\nfrom = 1\nto = 4294967296\n"
 seed_study zip_unequal "${head}combine = \"zip\"\n[[axis]]\nkey = \"wall.friction\"\nvalues = [0.1, 0.2]\n[[axis]]\nkey = \"scene.seed\"\nvalues = [1]\n"
 seed_study missing_base '[study]\nbase = "../no_such_case.toml"\n'
@@ -119,11 +120,11 @@ PY
 # cli_parser: one command line per file, arguments on separate lines.
 seed_cli() { printf '%b' "$2" > "$corpus/cli_parser/$1.args"; }
 seed_cli run_default 'run\n--out\no\n'
-seed_cli run_wall 'run\ncases/wall.toml\n--out\no\n--set\nwall.travel=0.03\n'
+seed_cli run_wall 'run\ncases/wall.toml\n--out\no\n--set\nwall.travel_dH=0.12\n'
 seed_cli run_deep 'run\ncases/no_such.toml\n--out\no\n'
 seed_cli compare_seeds 'compare\n--case\ncases/compare.toml\n--seeds\n4294967295\n--out\no\n'
 seed_cli compare_set_seeds 'compare\n--case\ncases/compare.toml\n--set\ncompare.seeds=1000000000\n--out\no\n'
-seed_cli dem_wall_travel 'dem\nwall\n--case\ncases/wall.toml\n--set\nwall.travel=1e-300\n--out\no\n'
+seed_cli dem_wall_travel 'dem\nwall\n--case\ncases/wall.toml\n--set\nwall.travel_dH=1e-300\n--out\no\n'
 seed_cli dem_wall_dt 'dem\nwall\n--case\ncases/wall.toml\n--set\ndem.dt=5e-324\n--out\no\n'
 seed_cli dem_biaxial_servo 'dem\nbiaxial\n--case\ncases/biaxial.toml\n--set\nbiaxial.servo_gain=5e-324\n--out\no\n'
 seed_cli dlo_wall_nodes_1e7 'dlo\nwall\n--phi\n30\n--delta\n20\n--height\n1\n--condition\nA\n--mode\npassive\n--nodes\n10000000\n--out\no\n'

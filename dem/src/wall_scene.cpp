@@ -66,10 +66,12 @@ bool WallSceneOptions::validate(Invalid* why) const {
   if (!in(w.inertial_number, 0.0, 0.1))
     return refuse(why, "wall.inertial_number", w.inertial_number,
                   "must be in [0, 0.1] (0: wall.velocity)");
-  // A travel below 1e-5 of the width is no test: at the smallest backfill
-  // it moves the wall less than Box2D's 0.005 m linear slop.
-  if (!in(w.travel, 1e-5, 1.0))
-    return refuse(why, "wall.travel", w.travel, "must be in [1e-5, 1]");
+  // A travel below 1e-5 H is no test (on a 20 m wall it is 0.2 mm, under
+  // Box2D's 0.005 m linear slop); past 2 H the wall has left the backfill
+  // it retains.
+  if (!in(w.travel_dH, 1e-5, 2.0))
+    return refuse(why, "wall.travel_dH", w.travel_dH,
+                  "must be in [1e-5, 2] (d/H)");
   if (!in(stop.window, 0.0, 1.0) || stop.window == 0.0)
     return refuse(why, "wall.settle_window", stop.window,
                   "must be in (0, 1] (d/H)");
@@ -84,7 +86,7 @@ bool WallSceneOptions::validate(Invalid* why) const {
   if (!wall_travel_fits(*this))
     return refuse(
         why, "wall.velocity", w.velocity,
-        "the travel (wall.travel x W = " +
+        "the travel (wall.travel_dH x H = " +
             invalid_value_text(wall_travel_steps(*this) * w.velocity * dem.dt) +
             " m) needs " + invalid_value_text(wall_travel_steps(*this)) +
             " steps of dem.dt at this speed, more than the cap "
@@ -114,9 +116,9 @@ bool WallSceneOptions::validate(Invalid* why) const {
 }
 
 double wall_travel_steps(const WallSceneOptions& o) {
-  const double W =
-      o.wall.width_ratio * o.wall.height_particles * o.particles.size;
-  return o.wall.travel * W / (o.wall.velocity * o.dem.dt);
+  const double H0 =
+      (o.wall.height_particles + kMeasuredHeightExcessSizes) * o.particles.size;
+  return o.wall.travel_dH * H0 / (o.wall.velocity * o.dem.dt);
 }
 
 bool wall_travel_fits(const WallSceneOptions& o) {

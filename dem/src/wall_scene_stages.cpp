@@ -18,7 +18,7 @@
 //                    under gravity)
 //   move wall     -> the wall's own friction tan delta_w, then the wall
 //                    at +-wall.velocity until it has travelled
-//                    wall.travel x W (or K has settled); a row every
+//                    wall.travel_dH x H (or K has settled); a row every
 //                    output.interval of d/H, snapshots at
 //                    output.snapshots
 //   summarise     -> K_peak, K_critical, delta, counts and timing
@@ -110,6 +110,7 @@ RunStatus WallScene::build() {
       return fail(Termination::kInvalidInput,
                   "backfill: domain height must exceed the wall base + 2 d");
   }
+  H_nominal_ = H;
   if (!(W_ > (kZoneSizes + 2.0) * d_))
     return fail(Termination::kInvalidInput,
                 "wall.width_ratio: the backfill width must exceed 6 particle "
@@ -180,7 +181,10 @@ RunStatus WallScene::trim() {
 
 RunStatus WallScene::add_retaining_wall() {
   const bool condition_a = options_.wall.condition == WallCondition::kA;
-  const double travel = options_.wall.travel * W_;
+  // The travel the wall's thickness must cover, on the nominal retained
+  // height and so never short (the H0 measured at the start of the motion
+  // is about 1 d more; the thickness has 2 d to spare).
+  const double travel = options_.wall.travel_dH * H_nominal_;
   if (condition_a) {
     double backfill_mass = 0.0;
     for (BodyId id : world_->particle_bodies())
@@ -255,7 +259,6 @@ RunStatus WallScene::move_wall() {
   // test's wall friction applies from the motion on.
   world_->set_friction(wall_, options_.wall.friction);
   const double dir = options_.wall.mode == WallMode::kPassive ? 1.0 : -1.0;
-  const double travel = options_.wall.travel * W_;
   use_test_stepping(world_.get(), options_.dem);
   const double dt = world_->options().dt;
   // Start of motion: reference poses for the snapshots, H0 for d/H.
@@ -272,6 +275,7 @@ RunStatus WallScene::move_wall() {
   if (!(H0_ > 0.0))
     return fail(Termination::kInvalidInput,
                 "move wall: no backfill next to the wall (H = 0)");
+  const double travel = options_.wall.travel_dH * H0_;
   speed_ = options_.wall.inertial_number > 0
                ? wall_speed_for_inertial_number(options_.wall.inertial_number,
                                                 H0_, d_, world_->gravity())
@@ -301,7 +305,7 @@ RunStatus WallScene::move_wall() {
     row.step = step;
     row.time = step * dt;
     result_.rows.push_back(row);
-    if (progress_) progress_(row, row.d / (options_.wall.travel * W_));
+    if (progress_) progress_(row, row.d / travel);
     while (next_snap < snaps.size() &&
            row.d_over_h >= snaps[next_snap] - 1e-12) {
       WallSnapshot s = snapshot(snaps[next_snap]);

@@ -89,7 +89,7 @@ constexpr Golden kDocumentedDefaults[] = {
     {"wall.width_ratio", "4.0"},
     {"wall.friction", "0.0"},
     {"wall.velocity", "0.006"},
-    {"wall.travel", "0.25"},
+    {"wall.travel_dH", "1.0"},
     {"biaxial.width_particles", "40"},
     {"biaxial.confining_pressure", "1000.0"},
     {"biaxial.platen_velocity", "0.005"},
@@ -240,6 +240,24 @@ TEST(CaseFile, UnknownKeyIsNamedWithASuggestion) {
   EXPECT_EQ(e.exit_code(), ExitCode::kInvalidInput);
 }
 
+// The retired wall.travel (a fraction of W) is refused with its successor
+// and the conversion, in a file and in --set alike: never read as d/H.
+TEST(CaseFile, RetiredTravelNamesItsSuccessorAndTheConversion) {
+  const InputError e = load_error("[wall]\ntravel = 0.05\n");
+  EXPECT_TRUE(Contains(e.what(), "<case>:2:1: wall.travel")) << e.what();
+  EXPECT_TRUE(Contains(e.what(), "replaced by wall.travel_dH")) << e.what();
+  EXPECT_TRUE(Contains(e.what(), "travel_dH = travel x width_ratio"));
+  EXPECT_EQ(e.key(), "wall.travel");
+  EXPECT_EQ(e.exit_code(), ExitCode::kInvalidInput);
+  try {
+    load_case_string("", {"wall.travel=0.05"});
+    ADD_FAILURE() << "--set wall.travel was taken";
+  } catch (const InputError& set) {
+    EXPECT_TRUE(Contains(set.what(), "replaced by wall.travel_dH"))
+        << set.what();
+  }
+}
+
 TEST(CaseFile, UnknownKeyFarFromAnySuggestsNothing) {
   const InputError e = load_error("[scene]\nzzzzzzzzzzzz = 1\n");
   EXPECT_TRUE(Contains(e.what(), "unknown key 'scene.zzzzzzzzzzzz'"));
@@ -349,14 +367,14 @@ TEST(CaseOverrides, SetNestedKeys) {
       "[wall]\nfriction = 0.2\n",
       {"packing.imc.bins=7", "wall.friction=0.3", "scene.kind=pack",
        "particles.shape=\"disc\"", " dlo.adaptive = false ",
-       "output.snapshots=[0.1, 1]", "wall.travel=1"});
+       "output.snapshots=[0.1, 1]", "wall.travel_dH=1"});
   EXPECT_EQ(c.get_int("packing.imc.bins"), 7);
   EXPECT_EQ(c.get_double("wall.friction"), 0.3);  // override beats the file
   EXPECT_EQ(c.get_string("scene.kind"), "pack");
   EXPECT_EQ(c.get_string("particles.shape"), "disc");
   EXPECT_FALSE(c.get_bool("dlo.adaptive"));
   EXPECT_EQ(c.get_doubles("output.snapshots"), (std::vector<double>{0.1, 1}));
-  EXPECT_EQ(c.get_double("wall.travel"), 1.0);
+  EXPECT_EQ(c.get_double("wall.travel_dH"), 1.0);
 }
 
 TEST(CaseOverrides, StringFieldTakesUnquotedTextVerbatim) {

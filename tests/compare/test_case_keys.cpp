@@ -49,5 +49,23 @@ TEST(Cli, CaseKeysListsEverySchemaKeyWithItsUnitAndRule) {
   EXPECT_NE(none.out.find("PREFIX"), std::string::npos) << none.out;
 }
 
+// docs/case-keys.md's table is the listing itself, so the docs cannot
+// drift from the schema: a key added, renamed or given another default
+// fails here until the table is made again (the command is in the file).
+TEST(CaseKeys, TheDocsTableIsTheMarkdownListing) {
+  const CliRun r = rampart_test::rampart("case keys --markdown");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string doc = rampart_test::read_text(
+      std::string(RAMPART_SOURCE_DIR) + "/docs/case-keys.md");
+  const std::size_t table = doc.find("\n| key | type |");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_EQ(doc.substr(table + 1), r.out)
+      << "docs/case-keys.md is out of date: build/rampart case keys "
+         "--markdown makes its table";
+  EXPECT_NE(r.out.find("| `wall.travel_dH` | number | `1.0` | - |"),
+            std::string::npos)
+      << r.out;
+}
+
 }  // namespace
 }  // namespace rampart::compare

@@ -83,11 +83,12 @@ TEST(Cli, UnknownNamesAreNamedWithTheNearest) {
 // time and "wrote", never a warning.
 TEST(Cli, QuietSaysOnlyWarningsAndErrors) {
   const fs::path out = fresh_dir("quiet");
-  const std::string wall =
-      "dem wall --case " + std::string(RAMPART_SOURCE_DIR) +
-      "/cases/wall.toml --set wall.height_particles=4 --set wall.travel=0.005 "
-      "--set output.snapshots=[] --out " +
-      out.string() + " --force";
+  const std::string wall = "dem wall --case " +
+                           std::string(RAMPART_SOURCE_DIR) +
+                           "/cases/wall.toml --set wall.height_particles=4 "
+                           "--set wall.travel_dH=0.02 "
+                           "--set output.snapshots=[] --out " +
+                           out.string() + " --force";
   const CliRun loud = rampart(wall);
   ASSERT_EQ(loud.code, 0) << loud.out;
   EXPECT_NE(loud.out.find("rampart: wrote"), std::string::npos);
@@ -342,7 +343,7 @@ TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {
   const std::string small_wall =
       "dem wall --case " + wall_case +
       " --set wall.height_particles=6 --set wall.width_ratio=2.5 --set "
-      "wall.travel=0.02";
+      "wall.travel_dH=0.05";
   const fs::path d = fresh_dir("dem_wall");
   const CliRun r = rampart(small_wall + " --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.out;
@@ -410,7 +411,7 @@ TEST(Cli, DemWallRunsASmallCaseAndRejectsBadInput) {
 TEST(Cli, DemWallTakesVoronoiBackfillsFromCaseFiles) {
   const std::string quick =
       " --set wall.height_particles=6 --set wall.width_ratio=2.5 --set "
-      "wall.travel=0.02 --out ";
+      "wall.travel_dH=0.05 --out ";
   for (const char* name :
        {"wall_B_passive_voronoi", "wall_B_passive_insitu_chamfered"}) {
     const fs::path d = fresh_dir(name);
@@ -646,7 +647,7 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
   const std::string quick =
       "compare --case " + std::string(RAMPART_SOURCE_DIR) +
       "/cases/compare.toml --set wall.height_particles=6 --set "
-      "wall.travel=0.03 --set biaxial.width_particles=6 --set "
+      "wall.travel_dH=0.12 --set biaxial.width_particles=6 --set "
       "biaxial.axial_strain_limit=0.02 --set dlo.nodes=300";
   const fs::path d = fresh_dir("compare");
   const CliRun r =

@@ -120,7 +120,7 @@ TEST(InertialRates, TheScenesMeasureTheTargetTheyWereGiven) {
   const CliRun w = rampart_test::rampart(
       "dem wall --case " + src +
       "wall.toml --set wall.height_particles=6 --set wall.width_ratio=2.5 "
-      "--set wall.travel=0.02 --set wall.inertial_number=1e-3 --out " +
+      "--set wall.travel_dH=0.05 --set wall.inertial_number=1e-3 --out " +
       wall.string());
   ASSERT_EQ(w.code, 0) << w.out;
   EXPECT_NE(w.out.find("rampart: wall speed about"), std::string::npos)

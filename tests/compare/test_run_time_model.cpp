@@ -65,7 +65,7 @@ TEST(RunTimeModel, AQuickWallsStagesTakeThePredictedSteps) {
   const std::string args =
       "dem wall --case " + std::string(RAMPART_SOURCE_DIR) +
       "/cases/wall.toml --set wall.height_particles=6 --set "
-      "wall.width_ratio=2.5 --set wall.travel=0.02 --out " +
+      "wall.width_ratio=2.5 --set wall.travel_dH=0.05 --out " +
       out.string();
   const rampart_test::CliRun r = rampart_test::rampart(args);
   ASSERT_EQ(r.code, 0) << r.out;

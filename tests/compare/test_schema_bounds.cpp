@@ -176,7 +176,7 @@ const std::map<std::string, std::vector<std::string>> kFeeds = {
     {"wall.friction", {"wall", "wall-mechanism", "dlo-blocks", "compare"}},
     {"wall.velocity", {"wall"}},
     {"wall.inertial_number", {"wall"}},
-    {"wall.travel", {"wall"}},
+    {"wall.travel_dH", {"wall"}},
     {"wall.settle_window", {"wall"}},
     {"wall.settle_tolerance", {"wall"}},
     {"biaxial.width_particles", {"biaxial"}},

@@ -30,7 +30,7 @@ TEST(ShippedCases, EveryCaseLoadsAndEveryDemCaseBuildsItsScene) {
       ++wall_cases;
       // The documented quick version keeps every wall case small.
       c.set("wall.height_particles", std::int64_t{8});
-      c.set("wall.travel", 0.05);
+      c.set("wall.travel_dH", 0.05 * c.get_double("wall.width_ratio"));
       dem::WallSceneOptions o;
       ASSERT_NO_THROW(o = dem_wall_options(c));
       std::optional<dem::WallBackfill> backfill;

@@ -74,7 +74,7 @@ seed = 1
 shape = "dodecagon"
 [wall]
 height_particles = 4
-travel = 0.02
+travel_dH = 0.08
 [dlo]
 nodes = 150
 time_limit = 20.0

@@ -29,8 +29,8 @@ WallSceneOptions small_passive() {
   o.wall.width_ratio = 2.5;
   // Past the peak: K_mean peaks near d/H = 0.16 in this small backfill
   // and then swings between ~1 and ~5 (stick-slip of 237 particles);
-  // travel 0.2 W = 0.5 H.
-  o.wall.travel = 0.2;
+  // travel to d/H = 0.5.
+  o.wall.travel_dH = 0.5;
   o.wall.velocity = 0.012;  // I ~ 9e-4 at g = 1 m/s2, H = 7 m
   o.dem.gravity = 1.0;
   o.dem.deposition_max_steps = 6000;
@@ -44,7 +44,7 @@ WallSceneOptions small_active() {
   o.wall.mode = WallMode::kActive;
   o.wall.width_ratio = 1.5;
   o.wall.velocity = 0.006;
-  o.wall.travel = 0.01;
+  o.wall.travel_dH = 0.015;
   o.output.interval = 0.0005;
   return o;
 }
@@ -69,9 +69,9 @@ TEST(WallScene, InvalidOptionsNameTheField) {
   EXPECT_FALSE(o.validate(&why));
   EXPECT_EQ(why.message(), "wall.friction = 1.3: must be in [0, 1]");
   o = {};
-  o.wall.travel = 0.0;
+  o.wall.travel_dH = 0.0;
   EXPECT_FALSE(o.validate(&why));
-  EXPECT_EQ(why.message().rfind("wall.travel = 0", 0), 0u) << why;
+  EXPECT_EQ(why.message().rfind("wall.travel_dH = 0", 0), 0u) << why;
   o = {};
   o.dem.dt = -1.0;
   EXPECT_FALSE(o.validate(&why));
@@ -101,7 +101,8 @@ TEST(WallScene, PassiveSmoothWallPeaksAboveCriticalAboveOne) {
   EXPECT_GT(s.K_critical, 1.0);
   EXPECT_TRUE(std::isfinite(s.delta_critical_deg));
   EXPECT_TRUE(std::isfinite(s.K_at_half_percent));
-  EXPECT_NEAR(s.d_final, scene.options().wall.travel * s.W, 1e-3);
+  // The travel is d/H of the backfill measured when the motion starts.
+  EXPECT_NEAR(s.d_final / s.H0, scene.options().wall.travel_dH, 1e-4);
 
   // Eq 7.7 from the recorded P, e, H of every row.
   const double rho = scene.options().particles.density;
@@ -193,7 +194,7 @@ TEST(WallScene, InSituVoronoiPackingIsPlacedNotDeposited) {
   const packing::Packing shrunk = test::skin_shrunk_voronoi(domain, 112, 0.001);
   WallSceneOptions o = small_passive();
   o.wall.condition = WallCondition::kA;
-  o.wall.travel = 0.01;
+  o.wall.travel_dH = 0.0175;
   WallScene scene(o, WallBackfill::placed(shrunk));
   const WallResult r = scene.run();
   print("in-situ A", r);
@@ -217,7 +218,7 @@ TEST(WallScene, StopWhenSettledEndsWhereTheRuleFirstHolds) {
   // it): windows of 0.002 d/H (10 rows each) within 10 %, a travel cap
   // of d/H ~ 0.04.
   WallSceneOptions o = small_active();
-  o.wall.travel = 0.03;
+  o.wall.travel_dH = 0.045;
   o.output.interval = 0.0002;
   o.stop.when_settled = true;
   o.stop.window = 0.002;
@@ -228,7 +229,7 @@ TEST(WallScene, StopWhenSettledEndsWhereTheRuleFirstHolds) {
   const WallSummary& s = r.summary;
   ASSERT_TRUE(s.settled);
   EXPECT_EQ(s.settled_at_d_over_h, r.rows.back().d_over_h);
-  EXPECT_LT(s.d_final, o.wall.travel * s.W);
+  EXPECT_LT(s.d_final, o.wall.travel_dH * s.H0);
   // The rule holds at the last row and at no earlier one.
   EXPECT_TRUE(k_settled(r.rows, o.stop.window, o.stop.tolerance, true));
   for (std::size_t n = 1; n < r.rows.size(); ++n)
@@ -260,7 +261,7 @@ TEST(WallScene, StopWhenSettledEndsWhereTheRuleFirstHolds) {
 
 TEST(WallScene, SameSeedSameFinalHash) {
   WallSceneOptions o = small_active();
-  o.wall.travel = 0.002;
+  o.wall.travel_dH = 0.003;
   const WallResult a = run_wall_scene(o);
   const WallResult b = run_wall_scene(o);
   ASSERT_EQ(a.status.kind, Termination::kCompleted) << a.status.message;
@@ -281,7 +282,7 @@ TEST(WallScene, SameSeedSameFinalHash) {
 // backfill is another one.
 TEST(WallScene, TheSetUpStepsAtItsOwnStepAndTheTestAtItsOwn) {
   WallSceneOptions source = small_active();
-  source.wall.travel = 0.002;
+  source.wall.travel_dH = 0.003;
   WallSceneOptions fast = source;
   fast.dem.dt = 1.0 / 30.0;
   fast.dem.velocity_iterations = 4;

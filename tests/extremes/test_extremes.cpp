@@ -145,10 +145,10 @@ TEST(Extremes, DloAtTheFrictionAndScaleExtremes) {
 
 namespace {
 
-// A 4-particle-high passive wall of dodecagons in condition B, 3 % travel.
+// A 4-particle-high passive wall of dodecagons in condition B, to d/H 0.12.
 const std::string kWall =
     "dem wall --case " + std::string(RAMPART_SOURCE_DIR) +
-    "/cases/wall.toml --set wall.height_particles=4 --set wall.travel=0.03 "
+    "/cases/wall.toml --set wall.height_particles=4 --set wall.travel_dH=0.12 "
     "--json ";
 
 // A passive wall's K: finite, above 1 at critical state (passive
@@ -207,7 +207,7 @@ TEST(Extremes, DemTimeStepAndWallSpeed) {
       run_extreme("dem_dt15", kWall + "--set dem.dt=0.0666667"), "dt 1/15");
   expect_passive_bounds(
       run_extreme("dem_dt960", kWall + "--set dem.dt=0.00104167 "
-                                       "--set wall.travel=0.004"),
+                                       "--set wall.travel_dH=0.016"),
       "dt 1/960");
   const json fast = run_extreme("dem_v01", kWall + "--set wall.velocity=0.1");
   ASSERT_TRUE(fast.is_object());
@@ -274,7 +274,7 @@ TEST(Extremes, UnrepresentableAndUnboundedInputsAreRefused) {
       {"dt_denormal", wall + "--set dem.dt=5e-324", "dem.dt"},
       {"velocity_denormal", wall + "--set wall.velocity=5e-324",
        "wall.velocity"},
-      {"travel_tiny", wall + "--set wall.travel=1e-300", "wall.travel"},
+      {"travel_tiny", wall + "--set wall.travel_dH=1e-300", "wall.travel_dH"},
       {"density_denormal", wall + "--set particles.density=5e-324",
        "particles.density"},
       {"snapshots_20000", wall + "--set output.snapshots=" + snaps,

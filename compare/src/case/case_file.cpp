@@ -87,7 +87,19 @@ std::optional<std::string> closest_key(std::string_view key) {
   return std::nullopt;
 }
 
+// Keys a case no longer takes, with what replaces them and how to convert.
+std::optional<std::string> retired_key(const std::string& key) {
+  if (key == "wall.travel")
+    return std::string(
+        "wall.travel (the travel as a fraction of the backfill width W) is "
+        "replaced by wall.travel_dH, the travel as d/H; with W = "
+        "wall.width_ratio x H, travel_dH = travel x width_ratio (wall.travel "
+        "= 0.05 at the passive ratio 4 is wall.travel_dH = 0.2)");
+  return std::nullopt;
+}
+
 InputError unknown_key(const std::string& where, const std::string& key) {
+  if (auto retired = retired_key(key)) return InputError(where + *retired, key);
   std::string message = where + "unknown key '" + key + "'";
   if (auto near = closest_key(key)) {
     message += " (did you mean '" + *near + "'?)";

@@ -10,6 +10,7 @@
 
 #include "rampart/compare/case/case_file.hpp"
 #include "rampart/compare/core/output.hpp"
+#include "rampart/dem/wall_scene.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -36,15 +37,10 @@ bool runs_dlo_wall(const Case& c) {
   return kind == "dlo-wall" || kind == "compare";
 }
 double wall_travel_steps(const Case& c) {
-  // W = width_ratio x H for width_from = ratio; a mechanism-sized box is
-  // at most 100 H (the scene's widest), checked by the scene itself.
-  const double ratio = c.get_string("wall.width_from") == "ratio"
-                           ? c.get_double("wall.width_ratio")
-                           : 0.0;
-  const double W = ratio *
-                   static_cast<double>(c.get_int("wall.height_particles")) *
-                   c.get_double("particles.size");
-  return c.get_double("wall.travel") * W /
+  const double H0 = (static_cast<double>(c.get_int("wall.height_particles")) +
+                     dem::kMeasuredHeightExcessSizes) *
+                    c.get_double("particles.size");
+  return c.get_double("wall.travel_dH") * H0 /
          (c.get_double("wall.velocity") * c.get_double("dem.dt"));
 }
 double biaxial_shear_steps(const Case& c) {
@@ -152,7 +148,7 @@ std::vector<FieldSpec> build_schema() {
     real("wall.friction", 0.0, in(0, 1), "-; wall's local friction coefficient tan(delta_w)"),
     real("wall.velocity", 0.006, range(open(0), closed(0.1)), "m/s; wall speed"),
     real("wall.inertial_number", 0.0, in(0, 0.1), "-; > 0: the wall speed set from this target inertial number (Li 2020, eq 5.2) on the deposited backfill, v = I H0 sqrt(g H0 / 2) / d (wall.velocity then holds the nominal estimate); 0: wall.velocity"),
-    real("wall.travel", 0.25, in(1e-5, 1), "-; wall travel as a fraction of the backfill width (travel x W / (velocity x dt) steps, at most 10^7)"),
+    real("wall.travel_dH", 1.0, in(1e-5, 2), "-; d/H, the wall's final displacement over the retained height measured when the motion starts (travel_dH x H / (velocity x dt) steps, at most 10^7); 1 passive, 0.003 active"),
     text("wall.stop", "travel", one_of({"travel", "settled"}), "travel: the wall moves the whole travel; settled: it stops once K has settled (three windows after the peak agree within settle_tolerance; travel is the cap)"),
     real("wall.settle_window", 0.05, range(open(0), closed(1)), "d/H; width of each of the three windows of the settle rule"),
     real("wall.settle_tolerance", 0.1, range(open(0), closed(1)), "-; the three windows' mean K may differ by this fraction of their mean"),
@@ -225,7 +221,7 @@ std::vector<CrossFieldRule> build_cross_rules() {
        return c.get_double("particles.size_max") >= c.get_double("particles.size"); }},
     {"particles.vertices", "must be 12 when particles.shape = \"dodecagon\"", [](const Case& c) {
        return c.get_string("particles.shape") != "dodecagon" || c.get_int("particles.vertices") == 12; }},
-    {"wall.velocity", "with wall.travel, dem.dt and the wall's size: the travel must take at most 10^7 steps (limits.max_steps)", [](const Case& c) {
+    {"wall.velocity", "with wall.travel_dH, dem.dt and the wall's size: the travel must take at most 10^7 steps (limits.max_steps)", [](const Case& c) {
        return !runs_wall(c) || wall_travel_steps(c) <= kMaxSceneSteps; }},
     {"biaxial.platen_velocity", "with dem.dt and the sample's size: shearing must take at most 10^7 steps (limits.max_steps)", [](const Case& c) {
        return !runs_biaxial(c) || biaxial_shear_steps(c) <= kMaxSceneSteps; }},

@@ -1,6 +1,7 @@
-// rampart case keys [PREFIX] [--json]: every case key the schema knows,
-// with its type, default, unit, rule and description, as a table or as
-// JSON; PREFIX keeps the keys that start with it ("wall", "dem.dt").
+// rampart case keys [PREFIX] [--json | --markdown]: every case key the
+// schema knows, with its type, default, unit, rule and description, as a
+// listing, as JSON or as the Markdown table of docs/case-keys.md; PREFIX
+// keeps the keys that start with it ("wall", "dem.dt").
 // Writes no files. The schema (rampart/compare/case/case_schema.hpp) is
 // the one source: the loader, the resolved case and this listing all read
 // it.
@@ -23,7 +24,39 @@ namespace rc = rampart::compare;
 struct KeysArgs {
   std::string prefix;
   bool json = false;
+  bool markdown = false;
 };
+
+// A Markdown table cell: a '|' would end the cell, a newline the row.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') {
+      out += "\\|";
+    } else {
+      out += c == '\n' ? ' ' : c;
+    }
+  }
+  return out;
+}
+
+void print_markdown(const nlohmann::json& all) {
+  std::printf("| key | type | default | unit | rule | description |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const nlohmann::json& k : all) {
+    std::string row = "|";
+    for (const char* field :
+         {"key", "type", "default", "unit", "rule", "description"}) {
+      const std::string& text = k[field].get_ref<const std::string&>();
+      const bool code = std::string_view(field) == "key" ||
+                        std::string_view(field) == "default";
+      const char* quote = code ? "`" : "";
+      row.append(" ").append(quote).append(cell(text)).append(quote);
+      row.append(" |");
+    }
+    std::printf("%s\n", row.c_str());
+  }
+}
 
 const char* type_name(rc::FieldType t) {
   switch (t) {
@@ -64,6 +97,10 @@ void run_keys(const KeysArgs& a) {
     std::cout << all.dump(2) << "\n";
     return;
   }
+  if (a.markdown) {
+    print_markdown(all);
+    return;
+  }
   for (const nlohmann::json& k : all) {
     auto text = [&k](const char* field) -> const std::string& {
       return k[field].get_ref<const std::string&>();
@@ -85,7 +122,11 @@ Command add_case_keys_command(CLI::App& parent) {
       "every case key with its type, default, unit, rule and description");
   keys->add_option("PREFIX", a->prefix,
                    "only the keys that start with it, e.g. wall or dem.dt");
-  keys->add_flag("--json", a->json, "print JSON instead of a listing");
+  CLI::Option* json =
+      keys->add_flag("--json", a->json, "print JSON instead of a listing");
+  keys->add_flag("--markdown", a->markdown,
+                 "print the Markdown table of docs/case-keys.md")
+      ->excludes(json);
   return {keys, [] { return std::nullopt; }, [a] { run_keys(*a); }, {}};
 }
 

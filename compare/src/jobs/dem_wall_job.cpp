@@ -99,7 +99,7 @@ dem::WallSceneOptions dem_wall_options(const Case& c) {
   o.wall.friction = c.get_double("wall.friction");
   o.wall.velocity = c.get_double("wall.velocity");
   o.wall.inertial_number = c.get_double("wall.inertial_number");
-  o.wall.travel = c.get_double("wall.travel");
+  o.wall.travel_dH = c.get_double("wall.travel_dH");
   o.stop.when_settled = c.get_string("wall.stop") == "settled";
   o.stop.window = c.get_double("wall.settle_window");
   o.stop.tolerance = c.get_double("wall.settle_tolerance");
@@ -164,9 +164,10 @@ ScenePlan plan_dem_wall_job(const Case& c) {
       "wall base in B, 1.5 d) over W at solid fraction 0.8, +5 %");
   const double steps = std::ceil(dem::wall_travel_steps(o));
   plan.add_cost("motion_steps", steps, "steps",
-                "wall.travel x W / (wall.velocity x dem.dt), W = "
-                "wall.width_ratio x wall.height_particles x particles.size; "
-                "fewer with wall.stop = \"settled\"");
+                "wall.travel_dH x H0 / (wall.velocity x dem.dt), H0 about "
+                "(wall.height_particles + 1.25) x particles.size (the fill "
+                "measured as the wall starts); fewer with wall.stop = "
+                "\"settled\"");
   plan.add_cost("particle_steps", particles * steps, "particle steps",
                 "particles x motion_steps, what the motion's time scales "
                 "with");

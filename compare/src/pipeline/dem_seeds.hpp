@@ -49,7 +49,7 @@ struct DemStats {
 // Why a DEM K at d/H = 0.5 % is missing (DemStats::k_half has n = 0): no
 // seed got there.
 inline const std::string kNoHalfPercent =
-    "no DEM seed reached d/H = 0.5 % (wall.travel too short)";
+    "no DEM seed reached d/H = 0.5 % (wall.travel_dH too short)";
 
 // Reads each seed's summary.json and series.csv; throws OutputError when
 // a summary is missing.

@@ -461,7 +461,7 @@ double expected_cost(const Case& c) {
     const double H = static_cast<double>(c.get_int("wall.height_particles"));
     const double w = c.get_double("wall.width_ratio");
     const double travel =
-        c.get_double("wall.travel") * w * H * c.get_double("particles.size");
+        c.get_double("wall.travel_dH") * H * c.get_double("particles.size");
     return H * H * w * travel / c.get_double("wall.velocity");
   };
   auto biaxial = [&] {

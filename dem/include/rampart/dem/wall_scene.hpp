@@ -45,8 +45,8 @@ const char* wall_condition_name(WallCondition c);  // "A" | "B"
 bool parse_wall_mode(const std::string& name, WallMode* mode);
 bool parse_wall_condition(const std::string& name, WallCondition* c);
 
-// Field names follow the case-file keys: options.wall.travel is
-// `wall.travel`, options.dem.dt is `dem.dt`, and so on.
+// Field names follow the case-file keys: options.wall.travel_dH is
+// `wall.travel_dH`, options.dem.dt is `dem.dt`, and so on.
 struct WallSceneOptions {
   std::uint64_t seed = 1;  // scene.seed: shapes and deposition derive from it
 
@@ -61,8 +61,9 @@ struct WallSceneOptions {
     // inertial number on the deposited backfill (inertial_number.hpp; its
     // H0 and d), and `velocity` is only the estimate the step cap uses.
     double inertial_number = 0.0;
-    double travel =
-        0.25;  // fraction of W, [1e-5, 1]; 0.25 passive, 0.002 active
+    // The wall's final displacement over the retained height measured
+    // when the motion starts, d/H, [1e-5, 2]; 1 passive, 0.003 active.
+    double travel_dH = 1.0;
   } wall;
 
   // When the wall stops: after the whole travel, or as soon as K has
@@ -116,10 +117,17 @@ using WallBackfill = SceneBackfill;
 // assembly; a study of a run takes a few dozen).
 inline constexpr std::size_t kMaxSnapshots = 200;
 
-// The solver steps the wall's whole travel takes, travel x W / (velocity x
-// dt), W = width_ratio x height_particles x particles.size (a given
-// backfill's own size may differ a little; the bound is a guard, not a
-// forecast), and whether they fit in limits.max_steps.
+// The deposited and trimmed fill stands about this many particle sizes
+// above the nominal retained height: the H0 the scene measures when the
+// wall starts to move, less height_particles x d, was 1.14 d on the
+// 20-size dodecagon wall and 1.4 d on a 6-size one.
+inline constexpr double kMeasuredHeightExcessSizes = 1.25;
+
+// The solver steps the wall's whole travel takes, travel_dH x H0 /
+// (velocity x dt), H0 estimated as (height_particles +
+// kMeasuredHeightExcessSizes) x particles.size (a guard and an estimate:
+// the scene moves the wall travel_dH x the H0 it measures), and whether
+// they fit in limits.max_steps.
 double wall_travel_steps(const WallSceneOptions& options);
 bool wall_travel_fits(const WallSceneOptions& options);
 
@@ -198,7 +206,7 @@ class WallScene {
   std::vector<int> shape_index_;     // packing id -> index in particles_
   WallResult result_;
   double d_ = 1.0, W_ = 0.0, y_ref_ = 0.0, top_ = 0.0;
-  double wall_half_width_ = 0.5, face0_ = 0.0, H0_ = 0.0;
+  double wall_half_width_ = 0.5, face0_ = 0.0, H0_ = 0.0, H_nominal_ = 0.0;
   double speed_ = 0.0;  // the wall's speed in the motion, m/s
   BodyId base_ = kNoBody, right_ = kNoBody, left_ = kNoBody;
   BodyId wall_ = kNoBody, pusher_ = kNoBody, edge_ = kNoBody;

@@ -6,7 +6,7 @@
 //   [study]
 //   base = "../wall.toml"        # the base case
 //   combine = "product"          # product | zip (axes of equal length)
-//   set = ["wall.travel=0.05"]   # --set overrides applied to every case
+//   set = ["wall.travel_dH=0.2"]   # --set overrides applied to every case
 //   [[axis]]                     # one per axis, in this order
 //   key = "wall.friction"        # any case key, dotted as for --set
 //   values = [0.0, 0.15, 0.3]    # or from/to/step, or from/to/count[/log]
