@@ -37,6 +37,34 @@ TEST(Cli, VersionAndHelp) {
 
 // A misspelt command or option is named, with the nearest names the
 // command has; exit 2 (invalid input), nothing run.
+// The DLO commands take stresses in kPa and unit weights in kN/m3, as
+// engineers write them (a value may carry its own unit). A smooth passive
+// wall of cohesive soil: Rankine-Bell K = Kp + 4 c sqrt(Kp) / (gamma H) =
+// 3 + 4 x 10 x sqrt(3) / (18 x 5) = 3.770 at phi 30; DLO bounds it from
+// above within 1 % at 200 nodes. 10 Pa would give 3.0008.
+TEST(Cli, DloStressesAreInKilopascals) {
+  const std::string wall =
+      "dlo wall --phi 30 --delta 0 --height 5 --condition A --mode passive "
+      "--nodes 200 --out ";
+  const fs::path kpa = fresh_dir("kpa"), pa = fresh_dir("pa");
+  const CliRun a = rampart(wall + kpa.string() + " --cohesion 10 --gamma 18");
+  ASSERT_EQ(a.code, 0) << a.out;
+  const double K = read_json(kpa / "summary.json")["K"].get<double>();
+  const double bell = 3.0 + 4.0 * 10.0 * std::sqrt(3.0) / (18.0 * 5.0);
+  EXPECT_GE(K, bell * (1.0 - 1e-6));
+  EXPECT_LT(K / bell - 1.0, 0.01);
+  const CliRun b = rampart(wall + pa.string() +
+                           " --cohesion '10000 Pa' --gamma '18000 N/m3'");
+  ASSERT_EQ(b.code, 0) << b.out;
+  EXPECT_DOUBLE_EQ(read_json(pa / "summary.json")["K"].get<double>(), K);
+  const CliRun wrong =
+      rampart(wall + fresh_dir("kpa_m").string() + " --cohesion '10 m'");
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.out.find("--cohesion: dlo.cohesion = 10 m: m is a length"),
+            std::string::npos)
+      << wrong.out;
+}
+
 TEST(Cli, UnknownNamesAreNamedWithTheNearest) {
   const CliRun unknown = rampart("frobnicate");
   EXPECT_EQ(unknown.code, 2);

@@ -123,8 +123,8 @@ TEST(Extremes, DloAtTheFrictionAndScaleExtremes) {
       run_extreme("dlo_h20", base + "--height 20")["K"].get<double>();
   for (const std::string& v : {std::string("--height 0.01 --raise 0.0025"),
                                std::string("--height 1000 --raise 250"),
-                               std::string("--height 20 --gamma 1"),
-                               std::string("--height 20 --gamma 1e7")}) {
+                               std::string("--height 20 --gamma 0.001"),
+                               std::string("--height 20 --gamma 1e4")}) {
     const json s = run_extreme("dlo_scale", base + v);
     ASSERT_TRUE(s.is_object()) << v;
     EXPECT_NEAR(s["K"].get<double>() / k20, 1.0, 1e-6) << v;

@@ -168,9 +168,9 @@ TEST(Reproducers, ErrorsBlameTheOptionAtFault) {
       {"footing_flat", "dlo footing --depth 0.01 --extent 100",
        "--depth: footing.depth = 0.01: must be within a factor 100", ""},
       {"footing_gamma", "dlo footing --gamma 1e308",
-       "--gamma: footing.gamma = 1e+308", ""},
+       "--gamma: footing.gamma = 1e308 kN/m3: must be finite", ""},
       {"footing_cohesion", "dlo footing --cohesion 1e308",
-       "--cohesion: footing.cohesion = 1e+308", ""},
+       "--cohesion: footing.cohesion = 1e308 kPa: must be finite", ""},
       {"footing_no_strength", "dlo footing --cohesion 0",
        "--phi: footing.phi = 0: with cohesion = 0", ""},
       // Condition B's raise, given or by default.

@@ -1,10 +1,14 @@
 #include "cli/case_options.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <span>
 #include <stdexcept>
 #include <utility>
 
+#include "rampart/base/text.hpp"
 #include "rampart/compare/case/case_schema.hpp"
+#include "rampart/compare/case/quantity.hpp"
 
 namespace rampart::cli {
 namespace {
@@ -31,6 +35,10 @@ struct CaseOption {
   char delimiter = '\0';       // between a pair's values, besides a space
   bool check_choices = false;  // refuse a value outside the schema's
                                // choices while parsing (help lists them)
+  // The unit a bare number is read in, where the field's habit differs
+  // from the case key's SI unit (kPa for a cohesion kept in Pa); a value
+  // may also carry its own unit ("500 Pa").
+  std::string_view unit = {};
 };
 
 // clang-format off
@@ -52,13 +60,13 @@ const std::vector<CaseOption>& table() {
 
     {.command = "dlo wall", .name = "--phi", .keys = {"dlo.phi"}, .help = "soil friction angle, deg, in (0, 90)", .required = true},
     {.command = "dlo wall", .name = "--delta", .keys = {"dlo.delta"}, .help = "wall friction angle, deg, in [0, phi]", .required = true},
-    {.command = "dlo wall", .name = "--cohesion", .keys = {"dlo.cohesion"}, .help = "soil cohesion, Pa (default 0)"},
-    {.command = "dlo wall", .name = "--gamma", .keys = {"dlo.gamma"}, .help = "unit weight, N/m3 (default 18000)"},
+    {.command = "dlo wall", .name = "--cohesion", .keys = {"dlo.cohesion"}, .help = "soil cohesion, kPa (default 0; or with a unit, e.g. '500 Pa')", .unit = "kPa"},
+    {.command = "dlo wall", .name = "--gamma", .keys = {"dlo.gamma"}, .help = "unit weight, kN/m3 (default 18)", .unit = "kN/m3"},
     {.command = "dlo wall", .name = "--base-phi", .keys = {"dlo.base_phi"}, .help = "base interface friction, deg (default phi)"},
     {.command = "dlo wall", .name = "--height", .keys = {"dlo.height"}, .help = "retained height next to the wall, m", .required = true},
     {.command = "dlo wall", .name = "--width", .keys = {"dlo.width"}, .help = "backfill width, m (default 4 x height)"},
     {.command = "dlo wall", .name = "--raise", .keys = {"dlo.raise"}, .help = "condition B: wall base above the base, m (default 5)", .fallback = 5.0},
-    {.command = "dlo wall", .name = "--surcharge", .keys = {"dlo.surcharge"}, .help = "surface load, Pa (default 0)"},
+    {.command = "dlo wall", .name = "--surcharge", .keys = {"dlo.surcharge"}, .help = "surface load, kPa (default 0)", .unit = "kPa"},
     {.command = "dlo wall", .name = "--condition", .keys = {"wall.condition"}, .help = "A (wall on the base) or B (raised)", .required = true},
     {.command = "dlo wall", .name = "--mode", .keys = {"wall.mode"}, .help = "passive or active", .required = true},
     {.command = "dlo wall", .name = "--nodes", .keys = {"dlo.nodes"}, .help = "target node count (default 2000)"},
@@ -70,17 +78,17 @@ const std::vector<CaseOption>& table() {
     {.command = "dlo blocks", .name = "--wall-friction", .keys = {"wall.friction"}, .help = "tan(delta_w) of the wall interface (default 0)"},
     {.command = "dlo blocks", .name = "--mu", .keys = {"particles.friction"}, .help = "block interface friction coefficient (default 0.4663)"},
     {.command = "dlo blocks", .name = "--base-friction", .keys = {"blocks.base_friction"}, .help = "base and condition B edge friction (default: --mu)"},
-    {.command = "dlo blocks", .name = "--cohesion", .keys = {"blocks.cohesion"}, .help = "block interface cohesion, Pa (default 0)"},
+    {.command = "dlo blocks", .name = "--cohesion", .keys = {"blocks.cohesion"}, .help = "block interface cohesion, kPa (default 0)", .unit = "kPa"},
     {.command = "dlo blocks", .name = "--density", .keys = {"particles.density"}, .help = "block density, kg/m3 (default 2660)"},
     {.command = "dlo blocks", .name = "--raise", .keys = {"dlo.raise"}, .help = "condition B wall base above the base, m (default 5 mean cell sizes)"},
-    {.command = "dlo blocks", .name = "--surcharge", .keys = {"blocks.surcharge"}, .help = "load on the top edges, Pa (default 0)"},
+    {.command = "dlo blocks", .name = "--surcharge", .keys = {"blocks.surcharge"}, .help = "load on the top edges, kPa (default 0)", .unit = "kPa"},
     {.command = "dlo blocks", .name = "--condition", .keys = {"wall.condition"}, .help = "A or B", .required = true},
     {.command = "dlo blocks", .name = "--mode", .keys = {"wall.mode"}, .help = "passive (default) or active"},
     {.command = "dlo blocks", .name = "--solver", .keys = {"dlo.solver"}, .help = "ipm, glpk or ipopt (default ipm)"},
 
-    {.command = "dlo footing", .name = "--cohesion", .keys = {"footing.cohesion"}, .help = "soil cohesion, Pa (default 1)"},
+    {.command = "dlo footing", .name = "--cohesion", .keys = {"footing.cohesion"}, .help = "soil cohesion, kPa (default 0.001, i.e. 1 Pa)", .unit = "kPa"},
     {.command = "dlo footing", .name = "--phi", .keys = {"footing.phi"}, .help = "soil friction angle, deg (default 0)"},
-    {.command = "dlo footing", .name = "--gamma", .keys = {"footing.gamma"}, .help = "unit weight, N/m3 (default 0)"},
+    {.command = "dlo footing", .name = "--gamma", .keys = {"footing.gamma"}, .help = "unit weight, kN/m3 (default 0)", .unit = "kN/m3"},
     {.command = "dlo footing", .name = "--breadth", .keys = {"footing.breadth"}, .help = "footing width, m (default 2)"},
     {.command = "dlo footing", .name = "--depth", .keys = {"footing.depth"}, .help = "soil depth, m (default 2)"},
     {.command = "dlo footing", .name = "--extent", .keys = {"footing.extent"}, .help = "soil beyond the footing edge, m (default 3)"},
@@ -121,6 +129,9 @@ CLI::Option* add_option(CLI::App* app, const CaseOption& row,
   const rc::FieldSpec& field = field_of(row.keys.at(0));
   switch (field.type()) {
     case rc::FieldType::kDouble:
+      // Read as text when a bare number is in the option's own unit; the
+      // conversion (apply_row) names the option and the field.
+      if (!row.unit.empty()) return app->add_option(name, slot->text, help);
       return app->add_option(name, slot->real, help);
     case rc::FieldType::kInt:
       return app->add_option(name, slot->integer, help);
@@ -137,6 +148,34 @@ CLI::Option* add_option(CLI::App* app, const CaseOption& row,
       throw std::logic_error("no command-line form for " +
                              std::string(field.key));
   }
+}
+
+// A value typed in the option's unit (a bare number) or with its own, in
+// the unit the case key keeps.
+double in_field_unit(const CaseOption& row, const std::string& text) {
+  const rc::FieldSpec& field = field_of(row.keys.at(0));
+  const std::string trimmed(rampart::trim_blanks(text));
+  char* end = nullptr;
+  const double bare = std::strtod(trimmed.c_str(), &end);
+  const bool is_bare =
+      !trimmed.empty() && end == trimmed.c_str() + trimmed.size();
+  const std::string quantity =
+      is_bare ? trimmed + " " + std::string(row.unit) : trimmed;
+  std::string why;
+  const std::optional<double> value = rc::parse_quantity(quantity, field, &why);
+  const std::string key(field.key);
+  if (!value)
+    throw rc::InputError(
+        key + " = " + text + ": " +
+            (why.empty() ? "must be a number (in " + std::string(row.unit) +
+                               ") or a number with a unit"
+                         : why),
+        key);
+  if (!std::isfinite(*value) || (is_bare && !std::isfinite(bare)))
+    throw rc::InputError(key + " = " + quantity + ": must be finite in " +
+                             std::string(rc::field_unit(field)),
+                         key);
+  return *value;
 }
 
 // The value a one-key option was given, if it was.
@@ -161,7 +200,11 @@ void apply_row(const CaseOption& row, const CaseOptionValues::Slot* slot,
     c->set(row.keys[1], slot->pair.at(1));
     return;
   }
-  std::optional<rc::FieldValue> value = slot ? given(*slot) : std::nullopt;
+  std::optional<rc::FieldValue> value;
+  if (slot && slot->text && !row.unit.empty())
+    value = in_field_unit(row, *slot->text);
+  else if (slot)
+    value = given(*slot);
   if (!value) value = row.fallback;
   if (value) c->set(key, *value);
 }
