@@ -21,6 +21,7 @@ add_library(rampart_dem STATIC
   src/wall_scene.cpp
   src/wall_scene_stages.cpp
   src/tensors.cpp
+  src/frame_builder.cpp
   src/biaxial_measurements.cpp
   src/biaxial_scene.cpp
   src/biaxial_scene_stages.cpp

@@ -1,11 +1,12 @@
 // The biaxial test's measurement rules (strains, the mobilised friction,
 // the summary of the rows) and the scene's measurements of its current
-// state (BiaxialScene::measure).
+// state (BiaxialScene::measure, BiaxialScene::frame).
 #include "rampart/dem/biaxial_measurements.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "frame_builder.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/dem/biaxial_scene.hpp"
 #include "rampart/dem/inertial_number.hpp"
@@ -184,6 +185,25 @@ void BiaxialScene::complete_stress_measures(BiaxialRow* row) const {
   const double rate = r.height > 0 ? shear_speed_ / r.height : 0.0;
   r.inertial_number =
       inertial_number(rate, d_, r.s, options_.particles.density);
+}
+
+// The platens are the boundaries; contacts with them carry -1 (bottom)
+// and -2 (top), as the frame's boundaries say.
+AssemblyFrame BiaxialScene::frame() const {
+  constexpr int kBottom = -1, kTop = -2, kOther = -3;
+  FrameSource src;
+  src.particles = &particles_;
+  src.index_of_id = &index_of_id_;
+  src.start_position = &start_position_;
+  src.start_angle = &start_angle_;
+  src.boundaries = {{base_, kBottom, "bottom_platen"},
+                    {platen_, kTop, "top_platen"}};
+  src.code = [this](BodyId body) {
+    if (world_->kind(body) == BodyKind::kParticle)
+      return world_->particle_id(body);
+    return body == base_ ? kBottom : body == platen_ ? kTop : kOther;
+  };
+  return build_frame(*world_, src);
 }
 
 }  // namespace rampart::dem

@@ -3,6 +3,7 @@
 // biaxial_scene_stages.cpp, its measurements in biaxial_measurements.cpp.
 #include "rampart/dem/biaxial_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -151,6 +152,14 @@ BiaxialScene::BiaxialScene(const BiaxialSceneOptions& options,
     : options_(options), backfill_(std::move(backfill)) {}
 
 BiaxialScene::~BiaxialScene() = default;
+
+void BiaxialScene::set_frames(std::vector<double> targets,
+                              FrameObserver observer) {
+  std::sort(targets.begin(), targets.end());
+  targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+  frame_targets_ = observer ? std::move(targets) : std::vector<double>{};
+  frame_observer_ = std::move(observer);
+}
 
 RunStatus BiaxialScene::fail(Termination kind, std::string message) {
   result_.status = {kind, std::move(message),

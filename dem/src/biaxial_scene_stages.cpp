@@ -16,7 +16,8 @@
 //   shear     -> (a confined sample only) the platen moves down at the
 //                protocol's velocity until the axial strain limit
 //                (strength) or the deviatoric strain limit (small strain);
-//                a row every output.interval of axial strain
+//                a row every output.interval of axial strain, frames at
+//                the targets set_frames gave
 //   summarise -> phi_peak, phi_crit (biaxial_measurements.hpp), G0,
 //                counts and timing
 // The run stops at the first stage that fails and is summarised whatever
@@ -27,6 +28,7 @@
 #include <string>
 #include <utility>
 
+#include "frame_builder.hpp"
 #include "rampart/dem/biaxial_scene.hpp"
 #include "rampart/dem/inertial_number.hpp"
 #include "ramps.hpp"
@@ -80,6 +82,7 @@ RunStatus BiaxialScene::build() {
       &shapes);
   if (s.failed()) return fail(s.kind, s.message);
   particles_ = std::move(shapes.particles);
+  index_of_id_ = index_by_id(particles_);
   d_ = shapes.d;
   Wc_ = in_situ() ? backfill_->domain.width()
                   : options_.biaxial.width_particles * shapes.sizing_d;
@@ -325,6 +328,16 @@ RunStatus BiaxialScene::shear() {
   const double v = shear_speed_;
   use_test_stepping(world_.get(), options_.dem);
   const double dt = world_->options().dt;
+  // Start of shearing: the reference poses of the frames.
+  start_position_.assign(particles_.size(), Vec2{});
+  start_angle_.assign(particles_.size(), 0.0);
+  for (BodyId id : world_->particle_bodies()) {
+    const auto i = static_cast<std::size_t>(
+        index_of_id_[static_cast<std::size_t>(world_->particle_id(id))]);
+    start_position_[i] = world_->position(id);
+    start_angle_[i] = world_->angle(id);
+  }
+  std::size_t next_frame = 0;
   // Rows carry the platen stresses averaged over the steps since the
   // previous row (row 0: the confinement's last servo window).
   double top_sum = 0.0, bottom_sum = 0.0;
@@ -346,6 +359,16 @@ RunStatus BiaxialScene::shear() {
     if (progress_) {
       const double done = small ? row.strain.deviatoric : row.strain.axial;
       progress_(row, std::clamp(done / limit, 0.0, 1.0));
+    }
+    while (next_frame < frame_targets_.size() &&
+           row.strain.axial >= frame_targets_[next_frame] - 1e-12) {
+      AssemblyFrame f = frame();
+      f.step = row.step;
+      f.time = row.time;
+      f.target = frame_targets_[next_frame];
+      f.reached = row.strain.axial;
+      frame_observer_(f);
+      ++next_frame;
     }
     return row;
   };

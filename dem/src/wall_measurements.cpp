@@ -1,12 +1,13 @@
 // The wall's measurement rules (K, the stop-when-settled rule, the summary
 // of the rows) and the scene's measurements of its current state
-// (WallScene::measure, the wall force, snapshots).
+// (WallScene::measure, the wall force, snapshots, frames).
 #include "rampart/dem/wall_measurements.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "frame_builder.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/dem/inertial_number.hpp"
 #include "rampart/dem/wall_scene.hpp"
@@ -322,6 +323,21 @@ WallSnapshot WallScene::snapshot(double target) const {
   }
   s.void_ratio = void_ratio_grid();
   return s;
+}
+
+AssemblyFrame WallScene::frame() const {
+  FrameSource src;
+  src.particles = &particles_;
+  src.index_of_id = &shape_index_;
+  src.start_position = &start_position_;
+  src.start_angle = &start_angle_;
+  src.boundaries = {{base_, kBoundaryBase, "base"},
+                    {right_, kBoundaryRightWall, "right_wall"},
+                    {wall_, kBoundaryWall, "wall"},
+                    {edge_, kBoundaryEdge, "edge"},
+                    {pusher_, kBoundaryPusher, "pusher"}};
+  src.code = [this](BodyId body) { return contact_code(body); };
+  return build_frame(*world_, src);
 }
 
 }  // namespace rampart::dem

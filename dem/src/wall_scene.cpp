@@ -155,6 +155,14 @@ WallScene::~WallScene() = default;
 
 const World& WallScene::world() const { return *world_; }
 
+void WallScene::set_frames(std::vector<double> targets,
+                           FrameObserver observer) {
+  std::sort(targets.begin(), targets.end());
+  targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+  frame_targets_ = observer ? std::move(targets) : std::vector<double>{};
+  frame_observer_ = std::move(observer);
+}
+
 double WallScene::wall_face() const {
   return world_->position(wall_).x + wall_half_width_;
 }

@@ -20,7 +20,8 @@
 //                    at +-wall.velocity until it has travelled
 //                    wall.travel x W (or K has settled); a row every
 //                    output.interval of d/H, snapshots at
-//                    output.snapshots
+//                    output.snapshots, frames at the targets set_frames
+//                    gave
 //   summarise     -> K_peak, K_critical, delta, counts and timing
 //                    (wall_measurements.hpp)
 // The run stops at the first stage that fails and is summarised whatever
@@ -285,6 +286,7 @@ RunStatus WallScene::move_wall() {
   std::vector<double> snaps = options_.output.snapshots;
   std::sort(snaps.begin(), snaps.end());
   std::size_t next_snap = 0;
+  std::size_t next_frame = 0;
   Vec2 force_sum;
   long force_steps = 0;
   auto record = [&](long step) {
@@ -308,6 +310,16 @@ RunStatus WallScene::move_wall() {
       s.row = row;
       result_.snapshots.push_back(std::move(s));
       ++next_snap;
+    }
+    while (next_frame < frame_targets_.size() &&
+           row.d_over_h >= frame_targets_[next_frame] - 1e-12) {
+      AssemblyFrame f = frame();
+      f.step = row.step;
+      f.time = row.time;
+      f.target = frame_targets_[next_frame];
+      f.reached = row.d_over_h;
+      frame_observer_(f);
+      ++next_frame;
     }
   };
   record(0);

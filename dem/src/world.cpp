@@ -4,6 +4,7 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -406,6 +407,50 @@ double World::top(BodyId body) const {
     }
   }
   return top;
+}
+
+std::vector<std::vector<Vec2>> World::outlines(BodyId body,
+                                               int circle_sides) const {
+  const b2Body* b = impl_->slot(body).body;
+  const b2Transform& xf = b->GetTransform();
+  std::vector<std::vector<Vec2>> out;
+  for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
+    const b2Shape* shape = f->GetShape();
+    std::vector<Vec2> outline;
+    switch (shape->GetType()) {
+      case b2Shape::e_circle: {
+        const auto* c = static_cast<const b2CircleShape*>(shape);
+        const Vec2 centre = to_vec(b2Mul(xf, c->m_p));
+        for (int k = 0; k < circle_sides; ++k) {
+          const double t = 2.0 * std::numbers::pi * k / circle_sides;
+          outline.push_back(centre + double(c->m_radius) *
+                                         Vec2{std::cos(t), std::sin(t)});
+        }
+        break;
+      }
+      case b2Shape::e_polygon: {
+        const auto* p = static_cast<const b2PolygonShape*>(shape);
+        for (int i = 0; i < p->m_count; ++i)
+          outline.push_back(to_vec(b2Mul(xf, p->m_vertices[i])));
+        break;
+      }
+      case b2Shape::e_edge: {
+        const auto* e = static_cast<const b2EdgeShape*>(shape);
+        outline.push_back(to_vec(b2Mul(xf, e->m_vertex1)));
+        outline.push_back(to_vec(b2Mul(xf, e->m_vertex2)));
+        break;
+      }
+      default:
+        continue;
+    }
+    out.push_back(std::move(outline));
+  }
+  return out;
+}
+
+double World::friction(BodyId body) const {
+  const b2Fixture* f = impl_->slot(body).body->GetFixtureList();
+  return f ? f->GetFriction() : 0.0;
 }
 
 double World::kinetic_energy() const {

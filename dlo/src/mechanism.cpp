@@ -21,13 +21,12 @@ const char* kind_name(EdgeKind k) {
   return "?";
 }
 
-// Global jump (velocity above minus below for lines running +x).
+}  // namespace
+
 Vec2 jump_of(const DloLine& l) {
   const Vec2 t = (1.0 / packing::distance(l.a, l.b)) * (l.b - l.a);
   return {l.shear * t.x - l.normal * t.y, l.shear * t.y + l.normal * t.x};
 }
-
-}  // namespace
 
 Vec2 velocity_at(const Problem&, const std::vector<DloLine>& lines, Vec2 at) {
   Vec2 v{0, 0};

@@ -39,6 +39,7 @@
 
 #include "rampart/base/invalid.hpp"
 #include "rampart/dem/biaxial_measurements.hpp"
+#include "rampart/dem/frame.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
 #include "rampart/dem/stage_cost.hpp"
@@ -147,6 +148,14 @@ class BiaxialScene {
   using Progress = std::function<void(const BiaxialRow&, double fraction)>;
   void set_progress(Progress p) { progress_ = std::move(p); }
 
+  // Hands `observer` a frame of the assembly (frame.hpp) for each of
+  // `targets` (axial strain; sorted, repeats dropped) at the first
+  // shearing row at or past it; row 0, the confined state, is strain 0.
+  // Frames are handed over, not kept; the observer may write files but
+  // must not touch the scene.
+  using FrameObserver = std::function<void(const AssemblyFrame&)>;
+  void set_frames(std::vector<double> targets, FrameObserver observer);
+
   BiaxialResult run();
 
   RunStatus build();
@@ -168,6 +177,9 @@ class BiaxialScene {
   double servo_stress() const;
   // The state now (strains from the start of shearing).
   BiaxialRow measure() const;
+  // The assembly now; its clock (step, time, strain) is the caller's to
+  // set. Displacements and rotations count from the start of shearing.
+  AssemblyFrame frame() const;
 
   const World& world() const { return *world_; }
   const BiaxialSceneOptions& options() const { return options_; }
@@ -196,10 +208,15 @@ class BiaxialScene {
   void complete_stress_measures(BiaxialRow* row) const;
 
   Progress progress_;
+  std::vector<double> frame_targets_;
+  FrameObserver frame_observer_;
   BiaxialSceneOptions options_;
   std::optional<BiaxialBackfill> backfill_;
   std::unique_ptr<World> world_;
   packing::ParticleList particles_;
+  std::vector<int> index_of_id_;      // packing id -> index in particles_
+  std::vector<Vec2> start_position_;  // per index, when shearing starts
+  std::vector<double> start_angle_;
   double d_ = 1.0, Wc_ = 0.0, H0_ = 0.0, W0_ = 0.0;
   double shear_speed_ = 0.0;  // the platen's shearing speed, m/s
   double solid_area_ = 0.0;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "rampart/base/invalid.hpp"
+#include "rampart/dem/frame.hpp"
 #include "rampart/dem/run_status.hpp"
 #include "rampart/dem/scene_options.hpp"
 #include "rampart/dem/stage_cost.hpp"
@@ -166,6 +167,14 @@ class WallScene {
   using Progress = std::function<void(const WallRow& row, double fraction)>;
   void set_progress(Progress progress) { progress_ = std::move(progress); }
 
+  // Hands `observer` a frame of the assembly (frame.hpp) for each of
+  // `targets` (d/H; sorted, repeats dropped) at the first row at or past
+  // it, as snapshots are taken. Frames are handed over, not kept, so any
+  // number costs no memory; the observer may write files but must not
+  // touch the scene.
+  using FrameObserver = std::function<void(const AssemblyFrame&)>;
+  void set_frames(std::vector<double> targets, FrameObserver observer);
+
   // All stages; stops at the first failing one.
   WallResult run();
 
@@ -188,9 +197,13 @@ class WallScene {
   double wall_face() const;                    // m; current x of the face
   // The measurement row of the current state (d from the start of motion).
   WallRow measure() const;
+  // The assembly now; its clock (step, time, d/H) is the caller's to set.
+  AssemblyFrame frame() const;
 
  private:
   Progress progress_;
+  std::vector<double> frame_targets_;
+  FrameObserver frame_observer_;
   WallSceneOptions options_;
   std::optional<WallBackfill> backfill_;
   std::unique_ptr<World> world_;

@@ -117,6 +117,14 @@ class World {
   bool awake(BodyId body) const;
   // Highest point of the body's shapes (m); the skin is not included.
   double top(BodyId body) const;
+  // The body's shapes in world coordinates (m), one per fixture: a
+  // polygon's vertices counter-clockwise, an edge's two ends, a circle as
+  // a regular polygon of `circle_sides`; the skin is not included.
+  std::vector<std::vector<Vec2>> outlines(BodyId body,
+                                          int circle_sides = 32) const;
+  // The local friction coefficient of the body's fixtures (all alike: the
+  // setters set every fixture); 0 for a body without fixtures.
+  double friction(BodyId body) const;
 
   // Translational + rotational, over dynamic bodies (J).
   double kinetic_energy() const;

@@ -15,6 +15,10 @@ struct VelocitySample {
   Vec2 velocity;
 };
 
+// A line's jump in world coordinates: the velocity above it minus below
+// (lines run with a.x <= b.x), from its shear and opening jumps.
+Vec2 jump_of(const DloLine& line);
+
 // Soil velocity at `at`, found by walking up from the base (at rest) and
 // adding the jump of every mechanism line crossed. Points exactly on a
 // line take the value below it. Valid for domains whose lowest boundary
