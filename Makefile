@@ -13,7 +13,8 @@ APT_PACKAGES := g++ cmake make pkg-config clang-format universal-ctags \
   libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev \
   libcairo2-dev chromium libopenmpi-dev openmpi-bin \
   slurmctld slurmd slurm-client munge \
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev \
+  python3-vtk9
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

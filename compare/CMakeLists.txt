@@ -33,6 +33,7 @@ add_library(rampart_compare STATIC
   src/core/messages.cpp
   src/core/statistics.cpp
   src/core/warnings.cpp
+  src/core/vtk.cpp
   src/core/worker_pool.cpp
   src/figures/biaxial_curves.cpp
   src/figures/cairo_render.cpp
@@ -44,9 +45,11 @@ add_library(rampart_compare STATIC
   src/figures/report.cpp
   src/jobs/case_keys.cpp
   src/jobs/dem_biaxial_job.cpp
+  src/jobs/dem_vtk.cpp
   src/jobs/dem_wall_job.cpp
   src/jobs/dlo_blocks_job.cpp
   src/jobs/dlo_job.cpp
+  src/jobs/mechanism_vtk.cpp
   src/jobs/pack_job.cpp
   src/jobs/scene_groups.cpp
   src/jobs/strength_source.cpp

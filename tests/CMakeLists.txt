@@ -45,6 +45,7 @@ rampart_test(test_compare compare
   compare/test_inertial_rates.cpp
   compare/test_case_keys.cpp
   compare/test_run_time_model.cpp
+  compare/test_vtk.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"
@@ -155,3 +156,33 @@ add_test(NAME architecture.function_length_check_detects_long_functions
 set_tests_properties(architecture.function_length
                      architecture.function_length_check_detects_long_functions
                      PROPERTIES LABELS architecture)
+
+# The ParaView files of real runs read back with VTK itself (Debian's
+# python3-vtk9, installed by `make deps`): a quick wall, a quick biaxial
+# test, a DLO wall and a rigid-block wall, each checked against its own
+# numbers (tests/vtk/check_vtk_output.py). Debian's VTK is built for the
+# system interpreter, so the first python3 that imports vtk runs it; with
+# none the test fails saying what to install.
+set(RAMPART_VTK_PYTHON "")
+foreach(candidate /usr/bin/python3 python3)
+  find_program(_rampart_python NAMES ${candidate} NO_CACHE)
+  if(_rampart_python AND NOT RAMPART_VTK_PYTHON)
+    execute_process(COMMAND ${_rampart_python} -c "import vtk"
+                    RESULT_VARIABLE _rampart_no_vtk OUTPUT_QUIET ERROR_QUIET)
+    if(_rampart_no_vtk EQUAL 0)
+      set(RAMPART_VTK_PYTHON ${_rampart_python})
+    endif()
+  endif()
+  unset(_rampart_python)
+endforeach()
+if(NOT RAMPART_VTK_PYTHON)
+  set(RAMPART_VTK_PYTHON python3)
+endif()
+add_test(NAME vtk.paraview_files_load_and_agree_with_their_runs
+         COMMAND ${RAMPART_VTK_PYTHON}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/vtk/check_vtk_output.py
+                 --rampart $<TARGET_FILE:rampart>
+                 --source ${CMAKE_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/vtk_output)
+set_tests_properties(vtk.paraview_files_load_and_agree_with_their_runs
+                     PROPERTIES LABELS compare TIMEOUT 300)

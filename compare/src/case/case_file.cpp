@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 
 #include "rampart/base/text.hpp"
@@ -166,6 +167,9 @@ FieldValue convert(const FieldSpec& field, const toml::node& n,
     case FieldType::kString:
       if (const auto* s = n.as_string()) return std::string(**s);
       break;
+    case FieldType::kSelection:
+      if (const auto* b = n.as_boolean()) return Selection{**b, {}};
+      [[fallthrough]];
     case FieldType::kDoubles: {
       const auto* array = n.as_array();
       if (array == nullptr) break;
@@ -180,6 +184,8 @@ FieldValue convert(const FieldSpec& field, const toml::node& n,
         }
         list.push_back(*d);
       }
+      if (field.type() == FieldType::kSelection)
+        return Selection{false, std::move(list)};
       return list;
     }
   }
@@ -332,12 +338,27 @@ const std::vector<double>& Case::get_doubles(std::string_view key) const {
   return *v;
 }
 
+const Selection& Case::get_selection(std::string_view key) const {
+  const auto* v = std::get_if<Selection>(&get(key));
+  if (v == nullptr) wrong_getter(key, "get_selection");
+  return *v;
+}
+
 void Case::set(std::string_view key, FieldValue value) {
   const std::size_t i = require_index(key);
   const FieldSpec& field = case_schema()[i];
   if (field.type() == FieldType::kDouble &&
       std::holds_alternative<std::int64_t>(value)) {
     value = static_cast<double>(std::get<std::int64_t>(value));
+  }
+  if (field.type() == FieldType::kSelection) {
+    if (const auto* b = std::get_if<bool>(&value)) {
+      value = Selection{*b, {}};
+    } else if (auto* list = std::get_if<std::vector<double>>(&value)) {
+      value = Selection{false, std::move(*list)};
+    } else if (auto* s = std::get_if<Selection>(&value); s && s->all) {
+      s->at.clear();  // true says it all
+    }
   }
   if (static_cast<FieldType>(value.index()) != field.type()) {
     throw std::logic_error("Case::set: field '" + std::string(key) + "' is " +
@@ -395,7 +416,17 @@ nlohmann::json Case::to_json() const {
     pointer += schema[i].key;
     std::replace(pointer.begin(), pointer.end(), '.', '/');
     std::visit(
-        [&](const auto& v) { j[nlohmann::json::json_pointer(pointer)] = v; },
+        [&](const auto& v) {
+          auto& slot = j[nlohmann::json::json_pointer(pointer)];
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Selection>) {
+            if (v.all || v.at.empty())
+              slot = v.all;
+            else
+              slot = v.at;
+          } else {
+            slot = v;
+          }
+        },
         values_[i]);
   }
   return j;

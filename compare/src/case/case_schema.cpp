@@ -93,6 +93,11 @@ FieldSpec reals(std::string_view key, std::vector<double> def, Rule rule,
                 std::string_view doc) {
   return {key, std::move(def), std::move(rule), doc};
 }
+// A Selection; `rule` bounds each number of its list.
+FieldSpec selection(std::string_view key, bool def, Rule rule,
+                    std::string_view doc) {
+  return {key, Selection{def, {}}, std::move(rule), doc};
+}
 
 // Each bound is the module's (the wall and biaxial scenes, dlo::WallOptions,
 // dlo::DloOptions, dlo::BlockWallOptions, the packing options) or tighter,
@@ -214,8 +219,9 @@ std::vector<FieldSpec> build_schema() {
     real("design.action_variable", 0.0, in(0, 1e8), "kN/m; characteristic variable action pushing the wall into the soil"),
 
     real("output.interval", 0.001, range(open(0), closed(1)), "d/H (wall) or axial strain (biaxial) between series rows"),
-    reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H (wall) or axial strain (biaxial) of each snapshot, at most 200 entries"),
+    reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H of each wall snapshot (snapshots.json, the maps), at most 200 entries; with output.vtk = true also where the ParaView frames are, as axial strains in a biaxial test (which takes no snapshots)"),
     real("output.void_ratio_cell", 2.0, in(0.25, 100), "particle sizes; side of the local void-ratio grid cells of a wall snapshot"),
+    selection("output.vtk", false, at_least(0), "-; ParaView (VTK XML) files in vtk/: true at every output.snapshots value, or a list of the d/H (wall) or axial strains (biaxial) to write them at, at most 1000 entries; anything but false also writes a DLO's or rigid-block run's mechanism"),
   };
 }
 
@@ -249,6 +255,8 @@ std::vector<CrossFieldRule> build_cross_rules() {
        return w == 0 || w >= 0.01 * c.get_double("dlo.height"); }},
     {"output.snapshots", "at most 200 entries (each is a copy of the assembly)", [](const Case& c) {
        return c.get_doubles("output.snapshots").size() <= 200; }},
+    {"output.vtk", "at most 1000 entries (each writes three files)", [](const Case& c) {
+       return c.get_selection("output.vtk").at.size() <= 1000; }},
     {"compare.seeds", "compare.seeds x the friction series' configurations (1 + compare.wall_frictions, twice with conditions = \"both\") must be at most 10000 DEM runs", [](const Case& c) {
        const double configs = (1.0 + static_cast<double>(c.get_doubles("compare.wall_frictions").size())) *
                               (c.get_string("compare.conditions") == "both" ? 2.0 : 1.0);
@@ -325,6 +333,8 @@ std::string_view expected_text(FieldType type) {
       return "a string";
     case FieldType::kDoubles:
       return "a list of numbers";
+    case FieldType::kSelection:
+      return "a boolean or a list of numbers";
   }
   return "a value";
 }
@@ -425,8 +435,11 @@ std::optional<Invalid> check_field(const FieldSpec& field,
       if (field.rule.admits(s)) return std::nullopt;
       return Invalid{key, toml_string(s), field.rule.describe()};
     }
-    case FieldType::kDoubles: {
-      const auto& list = std::get<std::vector<double>>(value);
+    case FieldType::kDoubles:
+    case FieldType::kSelection: {
+      const auto& list = field.type() == FieldType::kDoubles
+                             ? std::get<std::vector<double>>(value)
+                             : std::get<Selection>(value).at;
       for (std::size_t i = 0; i < list.size(); ++i) {
         auto why = check_number(list[i], key + "[" + std::to_string(i) + "]",
                                 toml_float(list[i]));
@@ -457,6 +470,10 @@ std::string to_toml_literal(const FieldValue& value) {
         s += (i > 0 ? ", " : "") + toml_float(list[i]);
       }
       return s + "]";
+    }
+    std::string operator()(const Selection& s) const {
+      if (s.all) return "true";
+      return s.at.empty() ? "false" : (*this)(s.at);
     }
   };
   return std::visit(Visitor{}, value);

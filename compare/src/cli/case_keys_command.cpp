@@ -37,6 +37,8 @@ const char* type_name(rc::FieldType t) {
       return "string";
     case rc::FieldType::kDoubles:
       return "list of numbers";
+    case rc::FieldType::kSelection:
+      return "bool or list of numbers";
   }
   return "";
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "jobs/case_keys.hpp"
+#include "jobs/dem_vtk.hpp"
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/case/inertial_rates.hpp"
@@ -167,6 +168,11 @@ ScenePlan plan_dem_biaxial_job(const Case& c) {
   plan.add_cost("confinement_steps_max",
                 static_cast<double>(o.biaxial.confinement_max_steps), "steps",
                 "the cap on reaching the confining pressure");
+  if (c.get_selection("output.vtk").any())
+    plan.add_cost("vtk_frames",
+                  static_cast<double>(vtk_frame_targets(c).size()), "frames",
+                  "output.vtk: at most this many, three .vtp files each in "
+                  "vtk/ (a value the run does not reach writes none)");
   const RunTimeEstimate t = biaxial_run_time(c, o, particles, steps);
   plan.add_cost("predicted_seconds", t.seconds(), "s",
                 t.text() +
@@ -195,6 +201,12 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
                   row.strain.axial, row.phi_mob_deg, row.inertial_number);
     progress(f, row.step, detail);
   });
+  // ParaView files as the frames arrive: none is kept in memory.
+  const bool vtk = c.get_selection("output.vtk").any();
+  DemVtkSeries vtk_series(dir, "biaxial", "axial_strain");
+  if (vtk)
+    scene.set_frames(vtk_frame_targets(c),
+                     [&](const dem::AssemblyFrame& f) { vtk_series.write(f); });
   const dem::BiaxialResult r = scene.run();
   if (r.status.kind == dem::Termination::kInvalidInput)
     throw InputError(r.status.message);
@@ -216,12 +228,14 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
+  if (vtk) summary["vtk"] = vtk_series.summary();
   add_biaxial_warnings(summary);
   // G0 is null unless biaxial.protocol = "small-strain" (the "protocol"
   // beside it says which); no other number may be missing.
   require_finite_summary(summary);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");
+  if (vtk) vtk_series.finish();
   // The strength protocol's curves (a small-strain test measures a
   // stiffness, not a strength).
   if (summary["protocol"] == "strength") {

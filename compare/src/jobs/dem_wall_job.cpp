@@ -8,6 +8,7 @@
 #include <string>
 
 #include "jobs/case_keys.hpp"
+#include "jobs/dem_vtk.hpp"
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
@@ -175,6 +176,11 @@ ScenePlan plan_dem_wall_job(const Case& c) {
                 "the settling cap, dem.deposition_max_steps (none in situ)");
   plan.add_cost("snapshots", static_cast<double>(o.output.snapshots.size()),
                 "copies of the assembly", "output.snapshots");
+  if (c.get_selection("output.vtk").any())
+    plan.add_cost("vtk_frames",
+                  static_cast<double>(vtk_frame_targets(c).size()), "frames",
+                  "output.vtk: at most this many, three .vtp files each in "
+                  "vtk/ (a value the run does not reach writes none)");
   const RunTimeEstimate t = wall_run_time(c, o, particles, steps);
   plan.add_cost("predicted_seconds", t.seconds(), "s",
                 t.text() +
@@ -202,6 +208,12 @@ nlohmann::json run_dem_wall_job(const Case& c,
                   row.K_mean);
     progress(f, row.step, detail);
   });
+  // ParaView files as the frames arrive: none is kept in memory.
+  const bool vtk = c.get_selection("output.vtk").any();
+  DemVtkSeries vtk_series(dir, "wall", "d_over_H");
+  if (vtk)
+    scene.set_frames(vtk_frame_targets(c),
+                     [&](const dem::AssemblyFrame& f) { vtk_series.write(f); });
   const dem::WallResult r = scene.run();
   if (r.status.kind == dem::Termination::kInvalidInput)
     throw InputError(r.status.message);
@@ -223,6 +235,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
   summary["backfill"] = backfill_summary;
   summary["rampart_version"] = kVersion;
   summary["case"] = c.to_json();
+  if (vtk) summary["vtk"] = vtk_series.summary();
   add_dem_wall_warnings(summary);
   // K at d/H = 0.5 % exists only if the wall got there; any other
   // non-finite number is a failed run.
@@ -233,6 +246,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
   require_finite_summary(summary);
   write_resolved_case(dir, c);
   series.write(dir / "series.csv");
+  if (vtk) vtk_series.finish();
   write_json_atomic(dir / "snapshots.json",
                     dem::wall_snapshots_json(r.snapshots));
   write_json_atomic(dir / "summary.json", summary);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "jobs/case_keys.hpp"
+#include "jobs/mechanism_vtk.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
@@ -209,6 +210,8 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
                     dlo::block_mechanism_json(problem, r));
   write_file_atomic(dir / "mechanism.svg",
                     dlo::block_mechanism_svg(problem, r));
+  if (c.get_selection("output.vtk").any())
+    summary["vtk"] = write_blocks_vtk(dir, problem, r);
   write_json_atomic(dir / "summary.json", summary);
   return summary;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "jobs/case_keys.hpp"
+#include "jobs/mechanism_vtk.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
@@ -112,13 +113,15 @@ void plan_solve(const dlo::Problem& p, const dlo::DloOptions& o,
 }
 
 void write_outputs(const dlo::Problem& p, const dlo::DloResult& r,
-                   const nlohmann::json& summary,
-                   const std::filesystem::path& dir, const Case& resolved) {
-  require_finite_summary(summary);
+                   nlohmann::json* summary, const std::filesystem::path& dir,
+                   const Case& resolved) {
+  require_finite_summary(*summary);
   write_resolved_case(dir, resolved);
   write_json_atomic(dir / "mechanism.json", dlo::mechanism_json(p, r));
   write_file_atomic(dir / "mechanism.svg", dlo::mechanism_svg(p, r));
-  write_json_atomic(dir / "summary.json", summary);
+  if (resolved.get_selection("output.vtk").any())
+    (*summary)["vtk"] = write_dlo_vtk(dir, p, r);
+  write_json_atomic(dir / "summary.json", *summary);
 }
 
 }  // namespace
@@ -222,7 +225,7 @@ nlohmann::json run_dlo_wall_job(const Case& c,
   s["gamma"] = w.soil.unit_weight;
   s["lambda"] = wall_force;
   s["K"] = earth_pressure_coefficient(w, wall_force);
-  write_outputs(p, r, s, dir, c);
+  write_outputs(p, r, &s, dir, c);
   return s;
 }
 
@@ -270,7 +273,7 @@ nlohmann::json run_dlo_footing_job(const Case& c,
   s["cohesion"] = f.soil.cohesion;
   s["phi"] = f.soil.friction_deg;
   if (f.soil.cohesion > 0) s["Nc"] = load / (f.soil.cohesion * f.breadth);
-  write_outputs(p, r, s, dir, c);
+  write_outputs(p, r, &s, dir, c);
   return s;
 }
 

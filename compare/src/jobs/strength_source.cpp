@@ -24,6 +24,9 @@ nlohmann::json biaxial_inputs(const nlohmann::json& all) {
 Case biaxial_case_for(const Case& c) {
   Case b = c;
   b.set("scene.kind", std::string("biaxial"));
+  // The wall's output.vtk asks for frames at d/H; the strength test, run
+  // once per backfill and shared through the cache, writes none.
+  b.set("output.vtk", false);
   return b;
 }
 

@@ -31,10 +31,12 @@ class Case {
   double get_double(std::string_view key) const;
   const std::string& get_string(std::string_view key) const;
   const std::vector<double>& get_doubles(std::string_view key) const;
+  const Selection& get_selection(std::string_view key) const;
   const FieldValue& get(std::string_view key) const;
 
   // Sets one field. Unknown key or wrong type: std::logic_error; a value
-  // breaking the field's rule: InputError. Cross-field rules are checked by
+  // breaking the field's rule: InputError. A Selection field also takes
+  // a bool or a list of numbers. Cross-field rules are checked by
   // validate(), since one field may legitimately be set before another.
   void set(std::string_view key, FieldValue value);
 

@@ -22,14 +22,27 @@ namespace rampart::compare {
 
 class Case;
 
+// A switch that may instead name where it applies: false (off), true
+// (wherever the run offers it, e.g. at every snapshot) or a list of
+// numbers (at exactly these). The file writes `false`, `true` or
+// `[0.01, 0.05]`; an empty list is false.
+struct Selection {
+  bool all = false;
+  std::vector<double> at;  // empty when `all`
+
+  bool any() const { return all || !at.empty(); }
+  bool operator==(const Selection&) const = default;
+};
+
 // Order matches FieldValue's alternatives, so FieldValue::index() is the
 // FieldType.
-enum class FieldType { kBool, kInt, kDouble, kString, kDoubles };
+enum class FieldType { kBool, kInt, kDouble, kString, kDoubles, kSelection };
 
-using FieldValue =
-    std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
+using FieldValue = std::variant<bool, std::int64_t, double, std::string,
+                                std::vector<double>, Selection>;
 
-// "a boolean", "an integer", "a number", "a string", "a list of numbers".
+// "a boolean", "an integer", "a number", "a string", "a list of numbers",
+// "a boolean or a list of numbers".
 std::string_view expected_text(FieldType type);
 
 struct Bound {
@@ -37,7 +50,8 @@ struct Bound {
   bool closed;  // true: the bound itself is allowed
 };
 
-// A numeric range (ints, doubles, and each element of a list of doubles) or
+// A numeric range (ints, doubles, and each element of a list of doubles or
+// of a Selection's list) or
 // a set of string choices; an empty Rule accepts anything of the right type.
 struct Rule {
   std::optional<Bound> lower;
@@ -98,8 +112,9 @@ struct CrossFieldRule {
 
 std::span<const CrossFieldRule> cross_field_rules();
 
-// The value as a TOML literal: true, 12, 0.5, 1.0, "text", [0.005, 0.02].
-// Doubles always carry a '.' or exponent so they read back as floats.
+// The value as a TOML literal: true, 12, 0.5, 1.0, "text", [0.005, 0.02]
+// (a Selection: true, false or its list). Doubles always carry a '.' or
+// exponent so they read back as floats.
 std::string to_toml_literal(const FieldValue& value);
 
 }  // namespace rampart::compare

@@ -14,7 +14,8 @@ namespace rampart::compare {
 
 // The case with scene.kind = "biaxial": its particles, packing, dem,
 // scene.seed and biaxial sections are the wall's, so the sample is made
-// of the very particles the wall test deposits.
+// of the very particles the wall test deposits. Its output.vtk is false:
+// the wall's frames are at d/H, and the test is shared through the cache.
 Case biaxial_case_for(const Case& c);
 
 // 16 hex digits (FNV-1a, 64 bit) of the canonical JSON of the sections a
