@@ -54,6 +54,8 @@ def fabric_anisotropy(run_dir):
     try:
         with open(os.path.join(run_dir, "series.csv")) as f:
             row = next(csv.DictReader(f))
+        # Header cells carry their unit ("fabric_major [-]").
+        row = {k.split(" [")[0]: v for k, v in row.items()}
         return float(row["fabric_major"]) - float(row["fabric_minor"])
     except (OSError, StopIteration, KeyError, ValueError):
         return float("nan")

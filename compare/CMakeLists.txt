@@ -42,6 +42,7 @@ add_library(rampart_compare STATIC
   src/core/run_time_model.cpp
   src/core/messages.cpp
   src/core/statistics.cpp
+  src/core/units.cpp
   src/core/warnings.cpp
   src/core/vtk.cpp
   src/core/worker_pool.cpp

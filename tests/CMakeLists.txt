@@ -46,6 +46,7 @@ rampart_test(test_compare compare
   compare/test_case_keys.cpp
   compare/test_run_time_model.cpp
   compare/test_vtk.cpp
+  compare/test_units.cpp
 )
 target_compile_definitions(test_compare PRIVATE
   RAMPART_BINARY="$<TARGET_FILE:rampart>"

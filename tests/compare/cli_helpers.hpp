@@ -7,9 +7,12 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -77,6 +80,57 @@ inline nlohmann::json read_json(const fs::path& p) {
 inline std::string read_text(const fs::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Every number a run folder holds says its unit: each numeric leaf of each
+// summary.json under `dir` has an entry in its "units" (none "?"), and
+// each CSV header cell over a numeric column ends in " [unit]".
+inline void expect_units_complete(const fs::path& dir) {
+  int summaries = 0, tables = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().filename() == "summary.json") {
+      ++summaries;
+      const nlohmann::json s = read_json(e.path());
+      ASSERT_TRUE(s.contains("units")) << e.path();
+      const nlohmann::json& units = s["units"];
+      std::function<void(const nlohmann::json&, const std::string&)> walk =
+          [&](const nlohmann::json& j, const std::string& path) {
+            if (j.is_object()) {
+              for (const auto& [k, v] : j.items())
+                if (!(path.empty() && k == "units"))
+                  walk(v, path.empty() ? k : path + "." + k);
+            } else if (j.is_array()) {
+              for (const auto& v : j) walk(v, path + "[]");
+            } else if (j.is_number()) {
+              ASSERT_TRUE(units.contains(path)) << path << " in " << e.path();
+              EXPECT_NE(units[path], "?") << path << " in " << e.path();
+            }
+          };
+      walk(s, "");
+    } else if (e.path().extension() == ".csv") {
+      ++tables;
+      std::ifstream in(e.path());
+      std::string header, row;
+      std::getline(in, header);
+      std::getline(in, row);
+      std::vector<std::string> names, cells;
+      for (auto [line, out] : {std::pair{&header, &names}, {&row, &cells}}) {
+        std::stringstream ss(*line);
+        for (std::string c; std::getline(ss, c, ',');) out->push_back(c);
+      }
+      for (std::size_t k = 0; k < names.size() && k < cells.size(); ++k) {
+        char* end = nullptr;
+        std::strtod(cells[k].c_str(), &end);
+        const bool number = !cells[k].empty() && *end == '\0';
+        if (number) {
+          EXPECT_NE(names[k].find(" ["), std::string::npos)
+              << names[k] << " in " << e.path();
+        }
+      }
+    }
+  }
+  EXPECT_GT(summaries, 0) << dir;
+  (void)tables;
 }
 
 }  // namespace rampart_test

@@ -739,6 +739,8 @@ TEST(Cli, CompareRunsEndToEndAndItsReportRendersInChromium) {
             std::string::npos);
   EXPECT_EQ(s["strength"]["source"], "biaxial");
   EXPECT_FALSE(s["strength"]["reused"].get<bool>());  // a fresh cache
+  // Every number it wrote, its own and its runs', says its unit.
+  expect_units_complete(d);
   // Five methods at four (phi, delta) pairs; smooth wall: every theory and
   // the DLO give Rankine for each phi (DLO within its discretisation).
   ASSERT_EQ(s["comparison"].size(), 20u);

@@ -167,7 +167,7 @@ TEST(InertialRates, TheScenesMeasureTheTargetTheyWereGiven) {
   const std::vector<std::string> names = fields(header), values = fields(first);
   double I0 = NAN;
   for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
-    if (names[i] == "inertial_number") I0 = std::stod(values[i]);
+    if (names[i] == "inertial_number [-]") I0 = std::stod(values[i]);
   EXPECT_NEAR(I0 / 2e-4, 1.0, 0.03) << first;
 }
 

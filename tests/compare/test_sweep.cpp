@@ -82,6 +82,7 @@ values = [20, 50, 10]
   const CliRun r = rampart("sweep " + (d / "study.toml").string() +
                            " --jobs 2 --out " + out.string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
+  expect_units_complete(out);
   const std::string csv = read_text(out / "study.csv");
   std::vector<std::string> lines;
   for (std::size_t a = 0, b; (b = csv.find('\n', a)) != std::string::npos;

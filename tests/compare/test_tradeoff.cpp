@@ -53,7 +53,9 @@ std::vector<Row> read_csv(const fs::path& p) {
   for (std::size_t l = 1; l < lines.size(); ++l) {
     Row r;
     for (std::size_t k = 0; k < lines[0].size(); ++k)
-      r[lines[0][k]] = k < lines[l].size() ? lines[l][k] : "";
+      // Header cells carry their unit ("seconds [s]"): rows by bare name.
+      r[lines[0][k].substr(0, lines[0][k].find(" ["))] =
+          k < lines[l].size() ? lines[l][k] : "";
     rows.push_back(r);
   }
   return rows;

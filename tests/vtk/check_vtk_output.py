@@ -134,7 +134,10 @@ def shoelace(ring):
 
 def series_rows(path):
     with open(path, newline="") as f:
-        return {int(float(r["step"])): r for r in csv.DictReader(f)}
+        # Header cells carry their unit ("P [N/m]"): rows by bare name.
+        rows = ({k.split(" [")[0]: v for k, v in r.items()}
+                for r in csv.DictReader(f))
+        return {int(float(r["step"])): r for r in rows}
 
 
 def rel_close(a, b, rel, floor=1e-12):

@@ -5,15 +5,18 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <tuple>
 
 #include "rampart/base/version.hpp"
 #include "rampart/compare/biaxial/small_strain_fit.hpp"
+#include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/core/warnings.hpp"
 
 namespace rampart::compare {
@@ -117,10 +120,9 @@ const char* const kStudyColumns[] = {
 };
 
 std::string study_csv(const std::vector<BiaxialStudyRun>& runs) {
-  std::string out;
-  for (const char* c : kStudyColumns)
-    out += std::string(out.empty() ? "" : ",") + c;
-  out += "\n";
+  const std::vector<std::string> columns(std::begin(kStudyColumns),
+                                         std::end(kStudyColumns));
+  std::string out = csv_line(csv_header(columns));
   for (const BiaxialStudyRun& r : runs) {
     const bool small = r.protocol == "small-strain";
     // Strength figures of a small-strain run (a few 1e-5 of strain) mean
@@ -267,12 +269,12 @@ json run_biaxial_study(const std::vector<fs::path>& dirs, const fs::path& out) {
     if (!groups.count(k)) order.push_back(k);
     groups[k].push_back(&r);
   }
-  std::string shapes_csv =
-      "kind,protocol,deposition_friction,confining_pressure,width_particles,"
-      "runs,phi_peak_mean,phi_peak_sd,phi_crit_mean,phi_crit_sd,"
-      "void_ratio_mean,void_ratio_sd,coordination_initial_mean,"
-      "coordination_initial_sd,coordination_crit_mean,coordination_crit_sd,"
-      "G0_mean,G0_sd\n";
+  std::string shapes_csv = csv_line(csv_header(
+      {"kind", "protocol", "deposition_friction", "confining_pressure",
+       "width_particles", "runs", "phi_peak_mean", "phi_peak_sd",
+       "phi_crit_mean", "phi_crit_sd", "void_ratio_mean", "void_ratio_sd",
+       "coordination_initial_mean", "coordination_initial_sd",
+       "coordination_crit_mean", "coordination_crit_sd", "G0_mean", "G0_sd"}));
   std::string shapes_md =
       "| particles | protocol | μ_dep | σ0 (Pa) | W/d | runs | φ_peak (°) | "
       "φ_crit (°) | e0 | Mn0 | Mn_crit | G0 (Pa) |\n"
@@ -366,7 +368,7 @@ json run_biaxial_study(const std::vector<fs::path>& dirs, const fs::path& out) {
   write_file_atomic(out / "shapes.csv", shapes_csv);
   write_file_atomic(out / "shapes.md", shapes_md);
   write_json_atomic(out / "fits.json", fits);
-  write_json_atomic(out / "summary.json", summary);
+  write_json_atomic(out / "summary.json", with_units(summary));
   return summary;
 }
 

@@ -124,8 +124,8 @@ std::vector<FieldSpec> build_schema() {
     real("packing.angle", 60.0, in(-180, 180), "deg; rotation of the rotated-grid seeds"),
     real("packing.jitter", 1.0, in(0, 1), "-; fraction of a grid block a grid seed may wander"),
     text("packing.imc.target", "none", one_of({"none", "area", "circularity"}), "descriptor the IMC fits to a normal distribution"),
-    real("packing.imc.mean", 0.0, at_least(0), "target mean (area: m2; circularity: -)"),
-    real("packing.imc.sd", 0.0, at_least(0), "target standard deviation, units of the mean"),
+    real("packing.imc.mean", 0.0, at_least(0), "m2 or -; target mean (area: m2; circularity: -)"),
+    real("packing.imc.sd", 0.0, at_least(0), "m2 or -; target standard deviation, in the unit of the mean"),
     integer("packing.imc.bins", 20, in(2, 1000), "-; histogram bins of the discrepancy measure"),
     integer("packing.imc.max_attempts", 20000, in(0, kIntMax), "-; total seed-move attempts"),
     integer("packing.imc.tries_per_seed", 10, in(1, kIntMax), "-; move attempts per seed before the next one"),
@@ -148,7 +148,7 @@ std::vector<FieldSpec> build_schema() {
     integer("wall.height_particles", 20, in(2, 1000), "-; backfill height in particle sizes"),
     text("wall.width_from", "ratio", one_of({"ratio", "mechanism"}), "ratio: W = width_ratio x H; mechanism: W = the Coulomb wedge's reach at mechanism_phi (with the wall contacts' friction) + width_margin"),
     real("wall.mechanism_phi", 35.0, range(open(0), closed(80)), "deg; the friction angle the backfill is expected to mobilise (width_from = mechanism); nearer 90 the passive wedge outreaches the scene's widest box (100 H)"),
-    real("wall.width_margin", 5.0, in(0, 1000), "particle sizes beyond the wedge's reach (width_from = mechanism)"),
+    real("wall.width_margin", 5.0, in(0, 1000), "particle sizes; beyond the wedge's reach (width_from = mechanism)"),
     real("wall.width_ratio", 4.0, in(0.5, 100), "-; backfill width / height"),
     real("wall.friction", 0.0, in(0, 1), "-; wall's local friction coefficient tan(delta_w)"),
     real("wall.velocity", 0.006, range(open(0), closed(0.1)), "m/s; wall speed"),
@@ -214,8 +214,8 @@ std::vector<FieldSpec> build_schema() {
     real("design.action", 0.0, in(0, 1e8), "kN/m; characteristic permanent action pushing the wall into the soil; with action_variable, 0: no utilisation"),
     real("design.action_variable", 0.0, in(0, 1e8), "kN/m; characteristic variable action pushing the wall into the soil"),
 
-    real("output.interval", 0.001, range(open(0), closed(1)), "d/H (wall) or axial strain (biaxial) between series rows"),
-    reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "d/H of each wall snapshot (snapshots.json, the maps), at most 200 entries; with output.vtk = true also where the ParaView frames are, as axial strains in a biaxial test (which takes no snapshots)"),
+    real("output.interval", 0.001, range(open(0), closed(1)), "-; d/H (wall) or axial strain (biaxial) between series rows"),
+    reals("output.snapshots", {0.005, 0.02, 0.1}, at_least(0), "-; d/H of each wall snapshot (snapshots.json, the maps), at most 200 entries; with output.vtk = true also where the ParaView frames are, as axial strains in a biaxial test (which takes no snapshots)"),
     real("output.void_ratio_cell", 2.0, in(0.25, 100), "particle sizes; side of the local void-ratio grid cells of a wall snapshot"),
     selection("output.vtk", false, at_least(0), "-; ParaView (VTK XML) files in vtk/: true at every output.snapshots value, or a list of the d/H (wall) or axial strains (biaxial) to write them at, at most 1000 entries; anything but false also writes a DLO's or rigid-block run's mechanism"),
   };
@@ -506,6 +506,16 @@ std::string_view FieldSpec::description() const {
   if (doc_is_unit_alone(doc)) return {};
   const std::size_t cut = unit_cut(doc);
   return cut == std::string_view::npos ? doc : doc.substr(cut + 2);
+}
+
+std::optional<std::string> case_path_unit(std::string_view path) {
+  if (path.substr(0, 5) != "case.") return std::nullopt;
+  std::string_view key = path.substr(5);
+  while (key.size() > 2 && key.substr(key.size() - 2) == "[]")
+    key.remove_suffix(2);
+  const FieldSpec* f = find_field(key);
+  if (f == nullptr) return std::nullopt;
+  return f->unit().empty() ? std::string("-") : std::string(f->unit());
 }
 
 }  // namespace rampart::compare

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "rampart/compare/core/output.hpp"
+#include "rampart/compare/core/units.hpp"
 
 namespace rampart::compare {
 namespace {
@@ -131,7 +132,10 @@ void CsvWriter::write(const std::filesystem::path& path) const {
 }
 
 int CsvTable::column(std::string_view name) const {
-  const auto it = std::find(header.begin(), header.end(), name);
+  const auto it =
+      std::find_if(header.begin(), header.end(), [name](const std::string& h) {
+        return h == name || csv_column_name(h) == name;
+      });
   return it == header.end() ? -1 : static_cast<int>(it - header.begin());
 }
 

@@ -10,10 +10,12 @@
 #include "jobs/dem_vtk.hpp"
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/run_time_model.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/figures/biaxial_curves.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
@@ -217,7 +219,7 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
                      dem::termination_name(r.status.kind) + ": " +
                      r.status.message);
 
-  CsvWriter series(kSeriesColumns);
+  CsvWriter series(csv_header(kSeriesColumns));
   for (const dem::BiaxialRow& row : r.rows) series.add_row(series_row(row));
   // The scene's result, and what the case layer knows of the run.
   nlohmann::json summary = r;
@@ -244,7 +246,7 @@ nlohmann::json run_dem_biaxial_job(const Case& c,
         r.summary.axial_strain_at_peak, r.summary.critical_state);
     if (curves) write_biaxial_curve_plots(*curves, dir);
   }
-  write_json_atomic(dir / "summary.json", summary);
+  write_json_atomic(dir / "summary.json", with_units(summary, case_path_unit));
   return summary;
 }
 

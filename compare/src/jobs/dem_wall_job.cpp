@@ -12,10 +12,12 @@
 #include "jobs/scene_groups.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/case/inertial_rates.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/run_time_model.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 #include "rampart/theory/earth_pressure.hpp"
@@ -223,7 +225,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
                      dem::termination_name(r.status.kind) + ": " +
                      r.status.message);
 
-  CsvWriter series(kSeriesColumns);
+  CsvWriter series(csv_header(kSeriesColumns));
   for (const dem::WallRow& row : r.rows) series.add_row(series_row(row));
   // The scene's result, and what the case layer knows of the run.
   nlohmann::json summary = r;
@@ -250,7 +252,7 @@ nlohmann::json run_dem_wall_job(const Case& c,
   if (vtk) vtk_series.finish();
   write_json_atomic(dir / "snapshots.json",
                     dem::wall_snapshots_json(r.snapshots));
-  write_json_atomic(dir / "summary.json", summary);
+  write_json_atomic(dir / "summary.json", with_units(summary, case_path_unit));
   return summary;
 }
 

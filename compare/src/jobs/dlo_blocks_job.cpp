@@ -6,8 +6,10 @@
 #include "jobs/case_keys.hpp"
 #include "jobs/mechanism_vtk.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/jobs/voronoi_backfill.hpp"
 #include "rampart/dlo/block_mechanism.hpp"
 #include "rampart/packing/chamfer.hpp"
@@ -212,7 +214,7 @@ nlohmann::json run_dlo_blocks_job(const Case& c,
                     dlo::block_mechanism_svg(problem, r));
   if (c.get_selection("output.vtk").any())
     summary["vtk"] = write_blocks_vtk(dir, problem, r);
-  write_json_atomic(dir / "summary.json", summary);
+  write_json_atomic(dir / "summary.json", with_units(summary, case_path_unit));
   return summary;
 }
 

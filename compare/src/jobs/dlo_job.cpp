@@ -9,7 +9,9 @@
 #include "jobs/mechanism_vtk.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/dlo/mechanism.hpp"
 #include "rampart/theory/earth_pressure.hpp"
 
@@ -121,7 +123,7 @@ void write_outputs(const dlo::Problem& p, const dlo::DloResult& r,
   write_file_atomic(dir / "mechanism.svg", dlo::mechanism_svg(p, r));
   if (resolved.get_selection("output.vtk").any())
     (*summary)["vtk"] = write_dlo_vtk(dir, p, r);
-  write_json_atomic(dir / "summary.json", *summary);
+  write_json_atomic(dir / "summary.json", with_units(*summary, case_path_unit));
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 
 #include "jobs/case_keys.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/packing/chamfer.hpp"
 #include "rampart/packing/descriptors.hpp"
 #include "rampart/packing/imc.hpp"
@@ -78,7 +80,7 @@ void check_imc_options(const pk::ImcOptions& o, const pk::Rect& domain,
 namespace {
 
 std::string imc_series(const pk::ImcResult& r) {
-  CsvWriter csv({"iteration", "attempts", "accepted", "error"});
+  CsvWriter csv(csv_header({"iteration", "attempts", "accepted", "error"}));
   csv.add_row({0, 0, 0, r.error_initial});
   for (const pk::ImcStep& s : r.steps)
     csv.add_row(
@@ -198,7 +200,8 @@ nlohmann::json run_pack_job(const Case& c, const std::filesystem::path& dir) {
   write_file_atomic(dir / "packing.svg", pk::packing_svg(r.packing));
   if (!r.imc_csv.empty()) write_file_atomic(dir / "imc.csv", r.imc_csv);
   // The summary goes last: its presence marks a complete run.
-  write_json_atomic(dir / "summary.json", r.summary);
+  write_json_atomic(dir / "summary.json",
+                    with_units(r.summary, case_path_unit));
   return r.summary;
 }
 

@@ -53,10 +53,12 @@
 #include "pipeline/friction_series.hpp"
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "rampart/compare/jobs/dem_biaxial_job.hpp"
 #include "rampart/compare/jobs/dem_wall_job.hpp"
@@ -363,16 +365,17 @@ void add_row(CompareState& s, const std::string& method, const PhiDelta& q,
   set_result(row, "DEM_K_critical_over_K", own.k_crit.mean / K, failed, why);
   s.rows.push_back(std::move(row));
   s.csv += csv_line({method, q.phi_from, format_number(q.phi), q.delta_from,
-                     format_number(q.delta), q.capped ? "1" : "0",
+                     format_number(q.delta), q.capped ? "true" : "false",
                      format_number(K), format_number(own.k_peak.mean / K),
                      format_number(own.k_half.mean / K),
                      format_number(own.k_crit.mean / K)});
 }
 
 void theory_rows(CompareState& s) {
-  s.csv = csv_line({"method", "phi_from", "phi_deg", "delta_from", "delta_deg",
-                    "delta_capped", "K", "DEM_K_peak_over_K",
-                    "DEM_K_half_percent_over_K", "DEM_K_critical_over_K"});
+  s.csv = csv_line(
+      csv_header({"method", "phi_from", "phi_deg", "delta_from", "delta_deg",
+                  "delta_capped", "K", "DEM_K_peak_over_K",
+                  "DEM_K_half_percent_over_K", "DEM_K_critical_over_K"}));
   for (std::size_t k = 0; k < s.pairs.size(); ++k) {
     const PhiDelta& q = s.pairs[k];
     const theory::EarthPressure r = theory::rankine(q.phi),
@@ -548,7 +551,8 @@ json write_outputs(const CompareState& s) {
                     friction_series_csv(s.friction_points));
   write_compare_report(summary, k_vs_dh, s.friction_figures, maps,
                        s.dlo_dirs[0] / "mechanism.svg", biaxial, s.dir);
-  write_json_atomic(s.dir / "summary.json", summary);
+  write_json_atomic(s.dir / "summary.json",
+                    with_units(summary, case_path_unit));
   return summary;
 }
 

@@ -6,6 +6,7 @@
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/theory/characteristics.hpp"
 #include "rampart/theory/earth_pressure.hpp"
 
@@ -169,12 +170,12 @@ Plot delta_vs_wall_friction_plot(const std::vector<FrictionSeriesPoint>& points,
 
 std::string friction_series_csv(
     const std::vector<FrictionSeriesPoint>& points) {
-  std::string csv = csv_line(
+  std::string csv = csv_line(csv_header(
       {"condition", "wall_friction", "contact_friction", "seeds", "K_peak",
        "K_peak_ci95_low", "K_peak_ci95_high", "tan_delta_peak", "K_critical",
        "K_critical_ci95_low", "K_critical_ci95_high", "tan_delta_critical",
        "tan_delta_critical_ci95_low", "tan_delta_critical_ci95_high",
-       "DLO_K_phi_crit"});
+       "DLO_K_phi_crit"}));
   for (const FrictionSeriesPoint& p : points) {
     const double numbers[] = {p.wall_friction,
                               p.contact_friction,

@@ -6,8 +6,10 @@
 
 #include "figures/html_text.hpp"
 #include "figures/inline_svg.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/figures/plot.hpp"
 
 namespace rampart::compare {
@@ -56,9 +58,19 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
     if (a != seed) others.push_back(a);
 
   // Means over the seed axis.
+  // Each row's mean, interval and sd are in the unit of its field, which
+  // the row's `unit` cell gives.
   std::string csv;
-  for (int a : others) csv += study.axes[a].key + ",";
-  csv += "field,n,mean,ci95_low,ci95_high,sd\n";
+  for (int a : others) {
+    const FieldSpec* f = find_field(study.axes[a].key);
+    const std::string unit = f && !f->unit().empty() ? std::string(f->unit())
+                             : f && (f->type() == FieldType::kString ||
+                                     f->type() == FieldType::kBool)
+                                 ? ""
+                                 : "-";
+    csv += study.axes[a].key + (unit.empty() ? "" : " [" + unit + "]") + ",";
+  }
+  csv += "field,unit,n [count],mean,ci95_low,ci95_high,sd\n";
   std::string table;
   if (!study.report.y.empty()) {
     table = "<h2>Means over the seeds</h2>\n<table><tr>";
@@ -90,9 +102,11 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
         }
         const MeanInterval m = mean_interval(v);
         for (int a : others) csv += study.cases[members[0]].values[a] + ",";
-        csv += y + "," + std::to_string(m.n) + "," + format_number(m.mean) +
-               "," + format_number(m.low()) + "," + format_number(m.high()) +
-               "," + format_number(m.sd) + "\n";
+        const std::string last = y.substr(y.rfind('.') + 1);
+        csv += y + "," + output_unit(last).value_or("") + "," +
+               std::to_string(m.n) + "," + format_number(m.mean) + "," +
+               format_number(m.low()) + "," + format_number(m.high()) + "," +
+               format_number(m.sd) + "\n";
         char cell[96];
         if (m.n == 0)
           std::snprintf(cell, sizeof cell, "–");

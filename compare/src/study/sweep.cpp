@@ -11,9 +11,11 @@
 
 #include "rampart/base/version.hpp"
 #include "rampart/compare/biaxial/biaxial_study.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/folder_lock.hpp"
 #include "rampart/compare/core/messages.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "study/script_words.hpp"
@@ -40,7 +42,7 @@ void flatten(const json& j, const std::string& prefix, const std::string& out,
     const std::string name =
         prefix.empty() ? it.key() : prefix + "." + it.key();
     const json& v = it.value();
-    if (it.key() == "case" && prefix.empty()) continue;
+    if ((it.key() == "case" || it.key() == "units") && prefix.empty()) continue;
     if (v.is_object()) {
       flatten(v, name, out, fields);
     } else if (v.is_number()) {
@@ -94,6 +96,7 @@ struct CollectedRuns {
   std::vector<RunState> states;
   std::vector<std::map<std::string, std::string>> rows;
   std::set<std::string> names, timing_names;  // every field seen, by kind
+  std::map<std::string, std::string> units;   // their units, as summaries say
   std::size_t done = 0, failed = 0, missing = 0;
   // Each finished run's folder name and its summary's warnings.
   std::vector<std::pair<std::string, json>> warnings;
@@ -110,6 +113,9 @@ CollectedRuns read_runs(const Study& study, const fs::path& out) {
     if (s == RunState::kDone) {
       const json summary = *read_json_file(run_dir(out, c) / "summary.json");
       flatten(summary, "", prefix, &f);
+      const json units = summary.value("units", json::object());
+      for (const auto& [path, unit] : units.items())
+        if (unit.is_string()) runs.units.emplace(path, unit.get<std::string>());
       const json w = summary.value("warnings", json::array());
       f["warnings"] = warning_codes(w);
       runs.warnings.emplace_back(run_dir(out, c).filename().string(), w);
@@ -131,10 +137,25 @@ void write_study_tables(const Study& study, const CollectedRuns& runs,
   for (const StudyAxis& a : study.axes) header.push_back(a.key);
   for (const char* h : {"status", "exit_code", "error"}) header.push_back(h);
   for (const std::string& n : runs.names) header.push_back(n);
-  std::string csv = csv_line(header);
+  // A column's unit: the summaries' own, a case key's from the schema.
+  const UnitLookup unit = [&runs](std::string_view name) {
+    using Unit = std::optional<std::string>;
+    if (name == "error") return Unit("");  // the failure's message
+    const auto it = runs.units.find(std::string(name));
+    if (it != runs.units.end()) return Unit(it->second);
+    if (const FieldSpec* f = find_field(name)) {
+      const bool text =
+          f->type() == FieldType::kString || f->type() == FieldType::kBool;
+      return Unit(text ? "" : f->unit().empty() ? "-" : f->unit());
+    }
+    // Every number of a summary is in its units, the run record's in the
+    // table; the rest is text.
+    return Unit(output_unit(name).value_or(""));
+  };
+  std::string csv = csv_line(csv_header(header, unit));
   std::vector<std::string> th = {"hash", "status", "run_seconds"};
   for (const std::string& n : runs.timing_names) th.push_back(n);
-  std::string timings = csv_line(th);
+  std::string timings = csv_line(csv_header(th, unit));
   auto field = [&](std::size_t k, const std::string& n) {
     const auto it = runs.rows[k].find(n);
     return it == runs.rows[k].end() ? std::string() : it->second;
@@ -391,7 +412,7 @@ json collect_study(const Study& study, const fs::path& out) {
           std::to_string(runs.done) + " done, " + std::to_string(runs.failed) +
           " failed, " + std::to_string(runs.missing) + " not run.",
       extra, out);
-  write_json_atomic(out / "summary.json", summary);
+  write_json_atomic(out / "summary.json", with_units(summary, case_path_unit));
   return summary;
 }
 

@@ -12,9 +12,11 @@
 
 #include "rampart/base/angles.hpp"
 #include "rampart/base/version.hpp"
+#include "rampart/compare/case/case_schema.hpp"
 #include "rampart/compare/core/finite_summary.hpp"
 #include "rampart/compare/core/output.hpp"
 #include "rampart/compare/core/statistics.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/core/warnings.hpp"
 #include "rampart/compare/core/worker_pool.hpp"
 #include "rampart/compare/jobs/dlo_job.hpp"
@@ -216,7 +218,8 @@ class Tradeoff {
     // The settings' NaNs (a knob not run) stay in the tables; the summary's
     // numbers are all measured.
     require_finite_summary(summary);
-    write_json_atomic(out_ / "summary.json", summary);
+    write_json_atomic(out_ / "summary.json",
+                      with_units(summary, case_path_unit));
     return summary;
   }
 

@@ -6,6 +6,7 @@
 
 #include "rampart/compare/core/csv.hpp"
 #include "rampart/compare/core/output.hpp"
+#include "rampart/compare/core/units.hpp"
 #include "rampart/compare/figures/plot.hpp"
 
 namespace rampart::compare {
@@ -149,28 +150,28 @@ std::vector<TradeoffRow> rows_against_reference(
 
 void write_tradeoff_tables(const std::vector<TradeoffRow>& rows,
                            const fs::path& dir) {
-  std::string csv = csv_line({"model",
-                              "knob",
-                              "setting",
-                              "base",
-                              "reference",
-                              "status",
-                              "runs",
-                              "seconds",
-                              "predicted_seconds",
-                              "K_peak",
-                              "K_peak_ci95",
-                              "K_critical",
-                              "K_critical_ci95",
-                              "K",
-                              "dev_K_peak",
-                              "dev_K_peak_ci95",
-                              "dev_K_critical",
-                              "dev_K_critical_ci95",
-                              "dev_K",
-                              "inertial_number",
-                              "quasi_static",
-                              "note"});
+  std::string csv = csv_line(csv_header({"model",
+                                         "knob",
+                                         "setting",
+                                         "base",
+                                         "reference",
+                                         "status",
+                                         "runs",
+                                         "seconds",
+                                         "predicted_seconds",
+                                         "K_peak",
+                                         "K_peak_ci95",
+                                         "K_critical",
+                                         "K_critical_ci95",
+                                         "K",
+                                         "dev_K_peak",
+                                         "dev_K_peak_ci95",
+                                         "dev_K_critical",
+                                         "dev_K_critical_ci95",
+                                         "dev_K",
+                                         "inertial_number",
+                                         "quasi_static",
+                                         "note"}));
   for (const TradeoffRow& r : rows) {
     auto mean = [](const MeanInterval& m) {
       return m.n ? cell(m.mean) : std::string();

@@ -117,4 +117,9 @@ std::span<const CrossFieldRule> cross_field_rules();
 // exponent so they read back as floats.
 std::string to_toml_literal(const FieldValue& value);
 
+// The unit of a summary's embedded case ("case.wall.velocity" -> "m/s"),
+// the schema's, for with_units (core/units.hpp); nullopt for any other
+// path.
+std::optional<std::string> case_path_unit(std::string_view path);
+
 }  // namespace rampart::compare
