@@ -39,6 +39,12 @@ bool ImcOptions::validate(const Rect& domain, int count, Invalid* why) const {
   return true;
 }
 
+int imc_attempt_cap(const ImcOptions& o, int seeds) {
+  if (o.max_attempts > 0) return o.max_attempts;
+  const long cap = static_cast<long>(kImcAttemptsPerSeed) * std::max(seeds, 1);
+  return static_cast<int>(std::min<long>(cap, 2147483647L));
+}
+
 int imc_bin(const ImcOptions& o, double value) {
   const double lo = o.mean - 4.0 * o.sd;
   const double width = 8.0 * o.sd / o.bins;
@@ -152,6 +158,7 @@ ImcResult run_imc(const Rect& domain, const std::vector<Vec2>& seeds,
   // A seed that gave up stays skipped until its own cell changes.
   std::vector<char> gave_up(static_cast<std::size_t>(n), 0);
   const int stall_limit = o.stall_limit > 0 ? o.stall_limit : n;
+  const int attempt_cap = imc_attempt_cap(o, n);
   int stalled = 0;
   std::vector<int> order(static_cast<std::size_t>(o.bins));
   std::vector<int> old_ring, new_ring, affected;
@@ -163,7 +170,7 @@ ImcResult run_imc(const Rect& domain, const std::vector<Vec2>& seeds,
       r.stop_reason = "tolerance";
       break;
     }
-    if (r.attempts >= o.max_attempts) {
+    if (r.attempts >= attempt_cap) {
       r.stop_reason = "max_attempts";
       break;
     }
@@ -204,7 +211,7 @@ ImcResult run_imc(const Rect& domain, const std::vector<Vec2>& seeds,
     ++r.iterations;
 
     bool moved = false;
-    for (int t = 0; t < o.tries_per_seed && r.attempts < o.max_attempts; ++t) {
+    for (int t = 0; t < o.tries_per_seed && r.attempts < attempt_cap; ++t) {
       ++r.attempts;
       dt.triangles_around(chosen, &triangles);
       if (triangles.empty()) break;

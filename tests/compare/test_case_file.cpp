@@ -74,7 +74,7 @@ constexpr Golden kDocumentedDefaults[] = {
     {"packing.imc.mean", "0.0"},
     {"packing.imc.sd", "0.0"},
     {"packing.imc.bins", "20"},
-    {"packing.imc.max_attempts", "20000"},
+    {"packing.imc.max_attempts", "0"},
     {"packing.imc.tries_per_seed", "10"},
     {"packing.imc.tolerance", "0.0"},
     {"dem.preset", "\"balanced\""},

@@ -86,6 +86,35 @@ TEST(Imc, CircularityTargetImproves) {
   EXPECT_LT(r.error_final, 0.5 * r.error_initial);
 }
 
+// The default budget (max_attempts = 0) lets the fit run until it stalls:
+// on 800 uniform seeds in 40 m x 20 m aimed at areas N(1, 0.15^2) m2 it
+// stalls after about 50 trial moves per seed, well inside its cap of 1000,
+// and takes eq 4.1's error further down than the former fixed 20 000
+// moves did (measured through rampart run: 7.0x against 3.7x).
+TEST(Imc, TheDefaultBudgetRunsUntilTheFitStalls) {
+  const Rect domain{0, 0, 40, 20};
+  SeedOptions so;
+  so.kind = SeedKind::kUniform;
+  so.count = 800;
+  so.seed = 1;
+  const std::vector<Vec2> seeds = make_seeds(domain, so);
+  ImcOptions o;
+  o.descriptor = ImcDescriptor::kArea;
+  o.mean = 1.0;
+  o.sd = 0.15;
+  ASSERT_EQ(o.max_attempts, 0);
+  EXPECT_EQ(imc_attempt_cap(o, 800), 800 * kImcAttemptsPerSeed);
+  const ImcResult open = run_imc(domain, seeds, o);
+  o.max_attempts = 20000;
+  const ImcResult capped = run_imc(domain, seeds, o);
+  EXPECT_EQ(open.stop_reason, "stalled");
+  EXPECT_LT(open.attempts, 800 * kImcAttemptsPerSeed);
+  EXPECT_EQ(capped.stop_reason, "max_attempts");
+  EXPECT_GT(open.attempts, capped.attempts);
+  EXPECT_LT(open.error_final, 0.75 * capped.error_final);
+  EXPECT_GT(open.error_initial / open.error_final, 5.0);
+}
+
 TEST(Imc, TargetBinsSumToOneAndMeanMustFitTheTiling) {
   ImcOptions o = documented_area_target();
   double s = 0;

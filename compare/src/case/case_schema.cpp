@@ -127,7 +127,7 @@ std::vector<FieldSpec> build_schema() {
     real("packing.imc.mean", 0.0, at_least(0), "m2 or -; target mean (area: m2; circularity: -)"),
     real("packing.imc.sd", 0.0, at_least(0), "m2 or -; target standard deviation, in the unit of the mean"),
     integer("packing.imc.bins", 20, in(2, 1000), "-; histogram bins of the discrepancy measure"),
-    integer("packing.imc.max_attempts", 20000, in(0, kIntMax), "-; total seed-move attempts"),
+    integer("packing.imc.max_attempts", 0, in(0, kIntMax), "-; total seed-move attempts; 0: until the fit stalls or reaches tolerance (at most 1000 per seed)"),
     integer("packing.imc.tries_per_seed", 10, in(1, kIntMax), "-; move attempts per seed before the next one"),
     real("packing.imc.tolerance", 0.0, at_least(0), "-; stop once the discrepancy drops to it"),
 

@@ -108,8 +108,8 @@ bool ends_with(std::string_view s, std::string_view tail) {
 // "K_peak_ci95_low", "dev_K_peak", "DEM_K_peak_over_K".
 std::optional<std::string> by_spelling(std::string_view name) {
   static const std::pair<std::string_view, std::string_view> suffixes[] = {
-      {"_deg", "deg"},         {"_kPa", "kPa"}, {"_kN_per_m3", "kN/m3"},
-      {"_kN_per_m", "kN/m"},   {"_m", "m"},     {"_seconds", "s"}};
+      {"_deg", "deg"},       {"_kPa", "kPa"}, {"_kN_per_m3", "kN/m3"},
+      {"_kN_per_m", "kN/m"}, {"_m", "m"},     {"_seconds", "s"}};
   for (const auto& [tail, unit] : suffixes)
     if (ends_with(name, tail)) return std::string(unit);
   for (std::string_view tail : {"_ci95_low", "_ci95_high", "_ci95"})

@@ -130,8 +130,12 @@ ScenePlan plan_pack_job(const Case& c) {
   plan.add_cost("cells", static_cast<double>(s.seeds.size()), "cells",
                 "one per seed of the rotated grid inside the domain");
   if (s.imc)
-    plan.add_cost("imc.max_attempts", s.imc->max_attempts, "trial moves",
-                  "packing.imc.max_attempts, each a local re-tessellation");
+    plan.add_cost(
+        "imc.max_attempts",
+        packing::imc_attempt_cap(*s.imc, static_cast<int>(s.seeds.size())),
+        "trial moves",
+        "packing.imc.max_attempts (0: until the fit stalls, at "
+        "most 1000 per seed), each a local re-tessellation");
   return plan;
 }
 

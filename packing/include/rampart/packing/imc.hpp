@@ -19,14 +19,19 @@ namespace rampart::packing {
 
 enum class ImcDescriptor { kArea, kCircularity };
 
+inline constexpr int kImcAttemptsPerSeed = 1000;
+
 struct ImcOptions {
   ImcDescriptor descriptor = ImcDescriptor::kArea;
-  double mean = 1.0;         // target mean (m2 for area)
-  double sd = 0.1;           // target standard deviation, > 0
-  int bins = 20;             // histogram bins over mean +- 4 sd
-  int max_attempts = 20000;  // total trial moves
-  int tries_per_seed = 10;   // trial positions before giving up on a seed
-  double tolerance = 0.0;    // stop once E <= tolerance
+  double mean = 1.0;  // target mean (m2 for area)
+  double sd = 0.1;    // target standard deviation, > 0
+  int bins = 20;      // histogram bins over mean +- 4 sd
+  // Total trial moves; 0: until the fit stalls or reaches `tolerance`,
+  // with at most kImcAttemptsPerSeed per seed (on 400 to 3200 seeds the
+  // stall came after 28 to 52 per seed).
+  int max_attempts = 0;
+  int tries_per_seed = 10;  // trial positions before giving up on a seed
+  double tolerance = 0.0;   // stop once E <= tolerance
   // Stop after this many seeds in a row gave up (0: the seed count).
   int stall_limit = 0;
   std::uint64_t seed = 1;
@@ -65,6 +70,10 @@ struct ImcResult {
 // attempts, accepted, stop_reason, seconds. The seeds are the packing's,
 // the steps imc.csv.
 void to_json(nlohmann::json& j, const ImcResult& r);
+
+// The trial moves a run may make on `seeds` seeds: max_attempts, or for 0
+// kImcAttemptsPerSeed x seeds.
+int imc_attempt_cap(const ImcOptions& options, int seeds);
 
 // Bin index of a value (values beyond the range fall in the end bins).
 int imc_bin(const ImcOptions& options, double value);
