@@ -227,6 +227,18 @@ TEST(Tradeoff, BadOptionsExitTwo) {
   EXPECT_NE(kind.out.find("scene.kind = \"biaxial\""), std::string::npos)
       << kind.out;
   EXPECT_FALSE(fs::exists(d / "tradeoff.csv"));
+  // The full-size default wall's base seeds (hours each) do not fit a
+  // minute: refused before any run starts, with the time they need.
+  const CliRun tight =
+      rampart("bench tradeoff --case " + std::string(RAMPART_SOURCE_DIR) +
+              "/cases/wall.toml --budget 1 --out " + (d / "tight").string());
+  EXPECT_EQ(tight.code, 2) << tight.out;
+  EXPECT_NE(tight.out.find("2 seeds of the base wall and the biaxial test for "
+                           "phi_crit) are predicted to take"),
+            std::string::npos)
+      << tight.out;
+  EXPECT_NE(tight.out.find("give --budget"), std::string::npos) << tight.out;
+  EXPECT_FALSE(fs::exists(d / "tight" / "runs"));
 }
 
 }  // namespace

@@ -147,6 +147,7 @@ class Tradeoff {
       strength = study_case(biaxial_case_for(case_), 1.0);
       first.push_back(*strength);
     }
+    refuse_base_past_budget(first);
     sweep(first, nullptr);
     calibrate_dem(wall, first);
     phi_ = case_.get_double("compare.phi");
@@ -226,6 +227,32 @@ class Tradeoff {
  private:
   double elapsed() const {
     return std::chrono::duration<double>(Clock::now() - start_).count();
+  }
+
+  // The base runs go first and whole, ungated: a budget they are
+  // predicted not to fit is refused before any starts (a run already
+  // finished in the folder costs nothing).
+  void refuse_base_past_budget(const std::vector<StudyCase>& first) const {
+    std::vector<Case> missing;
+    int walls = 0, biaxial = 0;
+    for (const StudyCase& sc : first) {
+      if (run_state(out_, sc) != RunState::kMissing) continue;
+      missing.push_back(sc.resolved);
+      (sc.resolved.get_string("scene.kind") == "biaxial" ? biaxial : walls)++;
+    }
+    const double t = base_runs_seconds(missing, jobs_);
+    if (t <= budget_) return;
+    std::string what = std::to_string(walls) + " seeds of the base wall";
+    if (biaxial > 0) what += " and the biaxial test for phi_crit";
+    throw InputError("--budget = " + format_number(budget_ / 60.0) +
+                         " min: the runs every setting is measured against (" +
+                         what + ") are predicted to take " +
+                         format_number(std::round(t)) + " s on " +
+                         std::to_string(worker_count(jobs_)) +
+                         " workers, past the budget; give --budget " +
+                         format_number(std::ceil(1.5 * t / 60.0)) +
+                         " or more, or a smaller case",
+                     "budget");
   }
 
   void sweep(const std::vector<StudyCase>& cases,

@@ -3,11 +3,27 @@
 #include <string>
 
 #include "rampart/compare/core/output.hpp"
+#include "rampart/compare/core/worker_pool.hpp"
+#include "rampart/compare/jobs/dem_biaxial_job.hpp"
 #include "rampart/compare/jobs/dem_wall_job.hpp"
 #include "rampart/compare/jobs/dlo_job.hpp"
+#include "rampart/compare/jobs/strength_source.hpp"
 #include "rampart/compare/tradeoff/tradeoff.hpp"
+#include "tradeoff/tradeoff_knobs.hpp"
 
 namespace rampart::compare {
+
+double base_runs_seconds(const std::vector<Case>& runs, int jobs) {
+  double total = 0, longest = 0;
+  for (const Case& r : runs) {
+    const double t = r.get_string("scene.kind") == "biaxial"
+                         ? plan_dem_biaxial_job(r).cost_of("predicted_seconds")
+                         : plan_dem_wall_job(r).cost_of("predicted_seconds");
+    total += t;
+    longest = std::max(longest, t);
+  }
+  return std::max(longest, total / worker_count(jobs));
+}
 
 ScenePlan plan_tradeoff(const Case& c, const TradeoffOptions& options) {
   const std::string& kind = c.get_string("scene.kind");
@@ -41,6 +57,21 @@ ScenePlan plan_tradeoff(const Case& c, const TradeoffOptions& options) {
                              static_cast<double>(c.get_int("compare.seeds")));
   plan.add_cost("seeds", seeds, "DEM runs per setting",
                 "--seeds, or compare.seeds (at least 2)");
+  std::vector<Case> base;
+  for (int k = 0; k < static_cast<int>(seeds); ++k) {
+    Case s = base_wall_case(c);
+    s.set("scene.seed", c.get_int("scene.seed") + k);
+    base.push_back(s);
+  }
+  if (c.get_string("compare.phi_source") == "biaxial")
+    base.push_back(biaxial_case_for(c));
+  plan.add_cost("base_runs_predicted_seconds",
+                base_runs_seconds(base, options.jobs), "s",
+                "the base wall's seeds and, for phi_crit, the biaxial test: "
+                "run first and whole, spread over " +
+                    std::to_string(worker_count(options.jobs)) +
+                    " workers (run-time model); a budget they do not fit "
+                    "is refused");
   return plan;
 }
 

@@ -45,6 +45,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "rampart/compare/case/case_file.hpp"
 #include "rampart/compare/core/scene_plan.hpp"
@@ -62,6 +63,11 @@ struct TradeoffOptions {
 // the seeds, the DEM wall's and the DLO's options) and its size: the
 // budget is its cost. Throws the InputError run_tradeoff would.
 ScenePlan plan_tradeoff(const Case& c, const TradeoffOptions& options);
+
+// The wall-clock seconds the run-time model predicts for `runs` (DEM
+// walls and biaxial tests) spread over `jobs` workers (0: the cores):
+// their total over the workers, or the longest run if that is more.
+double base_runs_seconds(const std::vector<Case>& runs, int jobs);
 
 // Runs the measurement for a case of scene.kind "compare" or "wall" (the
 // DEM wall, its DLO and characteristics) into `out`; returns summary.json.
