@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "cli_helpers.hpp"
@@ -42,6 +43,47 @@ TEST(Cli, VersionAndHelp) {
 // wall of cohesive soil: Rankine-Bell K = Kp + 4 c sqrt(Kp) / (gamma H) =
 // 3 + 4 x 10 x sqrt(3) / (18 x 5) = 3.770 at phi 30; DLO bounds it from
 // above within 1 % at 200 nodes. 10 Pa would give 3.0008.
+// Every option that takes a value says its default (or that it is
+// required, or has none), its unit where it has one and its choices: the
+// help of every command, line by line. --set, --shard and a positional
+// argument have no default by nature.
+TEST(Cli, EveryOptionsHelpGivesItsDefault) {
+  for (const char* command :
+       {"run", "pack", "compare", "dem wall", "dem biaxial", "dlo wall",
+        "dlo footing", "dlo blocks", "sweep", "bench tradeoff", "theory"}) {
+    const CliRun h = rampart(std::string(command) + " --help");
+    ASSERT_EQ(h.code, 0) << command;
+    // An option whose name and type fill the first column has its help on
+    // the next line: joined to it.
+    std::vector<std::string> entries;
+    std::stringstream lines(h.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("  -", 0) == 0)
+        entries.push_back(line);
+      else if (line.rfind("    ", 0) == 0 && !entries.empty())
+        entries.back() += line;
+    }
+    for (const std::string& line : entries) {
+      const bool takes_value = line.find(" TEXT") != std::string::npos ||
+                               line.find(" FLOAT") != std::string::npos ||
+                               line.find(" INT") != std::string::npos ||
+                               line.find(" UINT") != std::string::npos;
+      if (!takes_value || line.find("REQUIRED") != std::string::npos ||
+          line.find("--set ") != std::string::npos ||
+          line.find("--shard ") != std::string::npos)
+        continue;
+      EXPECT_NE(line.find("default"), std::string::npos)
+          << command << ": " << line;
+    }
+  }
+  const CliRun pack = rampart("pack --help");
+  EXPECT_NE(pack.out.find("{uniform,halton,grid,rotated-grid}"),
+            std::string::npos);
+  EXPECT_NE(pack.out.find("rotated-grid angle, deg (default 60.0)"),
+            std::string::npos)
+      << pack.out;
+}
+
 TEST(Cli, DloStressesAreInKilopascals) {
   const std::string wall =
       "dlo wall --phi 30 --delta 0 --height 5 --condition A --mode passive "

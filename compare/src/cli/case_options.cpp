@@ -117,9 +117,21 @@ const rc::FieldSpec& field_of(std::string_view key) {
   return *field;
 }
 
+// The option's help with its default, where the text does not give it:
+// the command line's own fallback or the schema's default.
+std::string help_with_default(const CaseOption& row) {
+  std::string help(row.help);
+  if (row.required || row.flag || help.find("default") != std::string::npos)
+    return help;
+  if (row.keys.size() == 2) return help + " (default none)";
+  const rc::FieldValue value =
+      row.fallback ? *row.fallback : field_of(row.keys.at(0)).default_value;
+  return help + " (default " + rc::to_toml_literal(value) + ")";
+}
+
 CLI::Option* add_option(CLI::App* app, const CaseOption& row,
                         CaseOptionValues::Slot* slot) {
-  const std::string name(row.name), help(row.help);
+  const std::string name(row.name), help = help_with_default(row);
   if (row.flag) return app->add_flag(name, slot->flag, help);
   if (row.keys.size() == 2) {
     CLI::Option* o = app->add_option(name, slot->pair, help)->expected(2);
