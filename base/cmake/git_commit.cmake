@@ -8,6 +8,24 @@ execute_process(
   OUTPUT_STRIP_TRAILING_WHITESPACE
   ERROR_QUIET
   RESULT_VARIABLE rc)
+# Without git (a bare machine has none): the commit the checkout's HEAD
+# names, read from .git itself (a loose ref or packed-refs).
+if((NOT rc EQUAL 0 OR commit STREQUAL "") AND EXISTS "${SRC}/.git/HEAD")
+  file(STRINGS "${SRC}/.git/HEAD" head LIMIT_COUNT 1)
+  if(head MATCHES "^ref: (.+)$")
+    set(ref "${CMAKE_MATCH_1}")
+    if(EXISTS "${SRC}/.git/${ref}")
+      file(STRINGS "${SRC}/.git/${ref}" head LIMIT_COUNT 1)
+    elseif(EXISTS "${SRC}/.git/packed-refs")
+      file(STRINGS "${SRC}/.git/packed-refs" packed REGEX " ${ref}$")
+      string(REGEX REPLACE " .*" "" head "${packed}")
+    endif()
+  endif()
+  if(head MATCHES "^[0-9a-f]+$")
+    string(SUBSTRING "${head}" 0 12 commit)
+    set(rc 0)
+  endif()
+endif()
 if(NOT rc EQUAL 0 OR commit STREQUAL "")
   set(commit "unknown")
 endif()
