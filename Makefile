@@ -11,14 +11,14 @@ DEMO_OUT ?= out/demo
 DEMO_PACKAGES := g++ cmake make pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev \
-  libsuitesparse-dev libglpk-dev coinor-libipopt-dev libopenblas-dev libbox2d-dev \
-  libcairo2-dev
+  libsuitesparse-dev libglpk-dev libopenblas-dev libbox2d-dev libcairo2-dev
 # What only the tests and checks add: GoogleTest, the format and function
 # length checks, the report renderer (Chromium), MPI and Slurm for the
 # parameter studies, clang for the fuzz targets, VTK to read the ParaView
-# files back. With them installed, the build also makes the tests and
-# `rampart sweep --mpi`.
-TEST_PACKAGES := libgtest-dev clang-format universal-ctags chromium \
+# files back, Ipopt for the third LP backend (Debian's package brings Open
+# MPI with it, through MUMPS). With them installed, the build also makes
+# the tests, `--solver ipopt` and `rampart sweep --mpi`.
+TEST_PACKAGES := libgtest-dev clang-format universal-ctags chromium coinor-libipopt-dev \
   libopenmpi-dev openmpi-bin slurmctld slurmd slurm-client munge \
   clang-14 libclang-rt-14-dev python3-vtk9
 

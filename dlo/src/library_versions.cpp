@@ -1,6 +1,8 @@
 #include "rampart/dlo/library_versions.hpp"
 
+#if RAMPART_WITH_IPOPT
 #include <IpoptConfig.h>
+#endif
 #include <SuiteSparse_config.h>
 #include <cholmod.h>
 #include <glpk.h>
@@ -18,6 +20,12 @@ std::string suitesparse_version() {
 
 std::string glpk_version() { return glp_version(); }
 
-std::string ipopt_version() { return IPOPT_VERSION; }
+std::string ipopt_version() {
+#if RAMPART_WITH_IPOPT
+  return IPOPT_VERSION;
+#else
+  return "none (--solver ipopt unavailable)";
+#endif
+}
 
 }  // namespace rampart::dlo
