@@ -78,8 +78,13 @@ std::optional<double> parse_quantity(std::string_view text,
       trim_blanks(text.substr(static_cast<std::size_t>(end - text.data())));
   const Unit* unit = find_unit(unit_text);
   if (unit == nullptr) {
-    *why = "\"" + std::string(unit_text) + "\" is not a unit rampart reads (" +
-           "m, mm, kPa, MPa, kN/m, deg, rad, s, m/s, kg/m3, kN/m3, ...)";
+    // Appended, not concatenated: GCC 12 misreads "..." + std::string here
+    // as an overlapping copy (a -Wrestrict false positive).
+    std::string message = "\"";
+    message.append(unit_text).append(
+        "\" is not a unit rampart reads (m, mm, kPa, MPa, kN/m, deg, rad, s, "
+        "m/s, kg/m3, kN/m3, ...)");
+    *why = std::move(message);
     return std::nullopt;
   }
   if (own.empty()) {
