@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "rampart/base/text.hpp"
 #include "rampart/compare/core/output.hpp"
 
 namespace rampart::compare::vtk {
@@ -27,30 +28,6 @@ void put(std::string* out, std::int32_t v) {
   put_le(out, static_cast<std::uint32_t>(v));
 }
 
-// Text safe inside a double-quoted XML attribute.
-std::string attribute(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // The appended block and the XML that points into it.
 class Appended {
  public:
@@ -63,7 +40,7 @@ class Appended {
     put_le(&bytes_, static_cast<std::uint64_t>(values.size() * sizeof(T)));
     for (const T& v : values) put(&bytes_, v);
     std::string xml = "<DataArray type=\"" + std::string(type) + "\" Name=\"" +
-                      attribute(name) + "\"";
+                      rampart::escape_markup(name) + "\"";
     if (components != 1)
       xml += " NumberOfComponents=\"" + std::to_string(components) + "\"";
     return xml + " format=\"appended\" offset=\"" + std::to_string(offset) +
@@ -143,7 +120,8 @@ std::string PolyData::serialise() const {
   if (!field_data_.empty()) {
     xml += "<FieldData>\n";
     for (const auto& [name, value] : field_data_)
-      xml += "<DataArray type=\"Float64\" Name=\"" + attribute(name) +
+      xml += "<DataArray type=\"Float64\" Name=\"" +
+             rampart::escape_markup(name) +
              "\" NumberOfTuples=\"1\" format=\"ascii\">" +
              format_number(value) + "</DataArray>\n";
     xml += "</FieldData>\n";
@@ -212,7 +190,8 @@ std::string collection_xml(std::span<const CollectionEntry> entries,
   for (const CollectionEntry& e : entries)
     xml += "<DataSet timestep=\"" + format_number(e.timestep) +
            "\" group=\"\" part=\"" + std::to_string(e.part) + "\" name=\"" +
-           attribute(e.name) + "\" file=\"" + attribute(e.file) + "\"/>\n";
+           rampart::escape_markup(e.name) + "\" file=\"" +
+           rampart::escape_markup(e.file) + "\"/>\n";
   xml += "</Collection>\n</VTKFile>\n";
   return xml;
 }

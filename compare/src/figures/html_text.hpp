@@ -3,30 +3,13 @@
 
 #include <string>
 
+#include "rampart/base/text.hpp"
+
 namespace rampart::compare {
 
 // `s` with &, <, > and " replaced by their entities.
 inline std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
+  return rampart::escape_markup(s);
 }
 
 }  // namespace rampart::compare

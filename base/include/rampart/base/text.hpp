@@ -1,6 +1,8 @@
-// Small text helpers shared by the readers of case files and options.
+// Small text helpers shared by the readers of case files and options and
+// the writers of HTML and XML.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace rampart {
@@ -11,6 +13,31 @@ inline std::string_view trim_blanks(std::string_view s) {
   if (first == std::string_view::npos) return {};
   const auto last = s.find_last_not_of(" \t");
   return s.substr(first, last - first + 1);
+}
+
+// `s` with &, <, > and " replaced by their entities: safe as HTML or XML
+// text and inside a double-quoted attribute.
+inline std::string escape_markup(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
 }
 
 }  // namespace rampart
