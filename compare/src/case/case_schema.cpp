@@ -508,6 +508,12 @@ std::string_view FieldSpec::description() const {
   return cut == std::string_view::npos ? doc : doc.substr(cut + 2);
 }
 
+std::string output_unit_of(const FieldSpec& field) {
+  if (field.type() == FieldType::kString || field.type() == FieldType::kBool)
+    return "";
+  return field.unit().empty() ? "-" : std::string(field.unit());
+}
+
 std::optional<std::string> case_path_unit(std::string_view path) {
   if (path.substr(0, 5) != "case.") return std::nullopt;
   std::string_view key = path.substr(5);
@@ -515,7 +521,7 @@ std::optional<std::string> case_path_unit(std::string_view path) {
     key.remove_suffix(2);
   const FieldSpec* f = find_field(key);
   if (f == nullptr) return std::nullopt;
-  return f->unit().empty() ? std::string("-") : std::string(f->unit());
+  return output_unit_of(*f);
 }
 
 }  // namespace rampart::compare

@@ -61,15 +61,12 @@ nlohmann::json write_study_report(const Study& study, const Fields& fields,
   // Each row's mean, interval and sd are in the unit of its field, which
   // the row's `unit` cell gives.
   std::string csv;
-  for (int a : others) {
-    const FieldSpec* f = find_field(study.axes[a].key);
-    const std::string unit = f && !f->unit().empty() ? std::string(f->unit())
-                             : f && (f->type() == FieldType::kString ||
-                                     f->type() == FieldType::kBool)
-                                 ? ""
-                                 : "-";
-    csv += study.axes[a].key + (unit.empty() ? "" : " [" + unit + "]") + ",";
-  }
+  const UnitLookup axis_unit = [](std::string_view key) {
+    const FieldSpec* f = find_field(key);
+    return std::optional<std::string>(f ? output_unit_of(*f) : "-");
+  };
+  for (int a : others)
+    csv += csv_header({study.axes[a].key}, axis_unit).front() + ",";
   csv += "field,unit,n [count],mean,ci95_low,ci95_high,sd\n";
   std::string table;
   if (!study.report.y.empty()) {

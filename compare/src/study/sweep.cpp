@@ -143,11 +143,7 @@ void write_study_tables(const Study& study, const CollectedRuns& runs,
     if (name == "error") return Unit("");  // the failure's message
     const auto it = runs.units.find(std::string(name));
     if (it != runs.units.end()) return Unit(it->second);
-    if (const FieldSpec* f = find_field(name)) {
-      const bool text =
-          f->type() == FieldType::kString || f->type() == FieldType::kBool;
-      return Unit(text ? "" : f->unit().empty() ? "-" : f->unit());
-    }
+    if (const FieldSpec* f = find_field(name)) return Unit(output_unit_of(*f));
     // Every number of a summary is in its units, the run record's in the
     // table; the rest is text.
     return Unit(output_unit(name).value_or(""));

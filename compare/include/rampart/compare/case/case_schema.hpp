@@ -117,6 +117,11 @@ std::span<const CrossFieldRule> cross_field_rules();
 // exponent so they read back as floats.
 std::string to_toml_literal(const FieldValue& value);
 
+// The unit a written value of this field is given in (a CSV column, a
+// summary field): the schema's, "-" for a number without one, "" for text
+// and flags.
+std::string output_unit_of(const FieldSpec& field);
+
 // The unit of a summary's embedded case ("case.wall.velocity" -> "m/s"),
 // the schema's, for with_units (core/units.hpp); nullopt for any other
 // path.
