@@ -268,14 +268,7 @@ class Tradeoff {
   }
 
   std::vector<Case> seed_cases(const Case& c) const {
-    std::vector<Case> out;
-    const std::int64_t seed0 = c.get_int("scene.seed");
-    for (int k = 0; k < seeds_; ++k) {
-      Case s = c;
-      s.set("scene.seed", seed0 + k);
-      out.push_back(s);
-    }
-    return out;
+    return compare::seed_cases(c, seeds_);
   }
 
   void calibrate_dem(const Case& wall, const std::vector<StudyCase>& first) {

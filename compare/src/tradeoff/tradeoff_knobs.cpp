@@ -1,6 +1,7 @@
 #include "tradeoff/tradeoff_knobs.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 
@@ -113,6 +114,17 @@ Knob numeric_knob(const Case& base, const std::string& model,
 }
 
 }  // namespace
+
+std::vector<Case> seed_cases(const Case& c, int seeds) {
+  std::vector<Case> out;
+  const std::int64_t seed0 = c.get_int("scene.seed");
+  for (int k = 0; k < seeds; ++k) {
+    Case s = c;
+    s.set("scene.seed", seed0 + k);
+    out.push_back(s);
+  }
+  return out;
+}
 
 Case base_wall_case(const Case& c) {
   Case w = c;

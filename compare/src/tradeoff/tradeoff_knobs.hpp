@@ -37,6 +37,9 @@ struct Knob {
 // snapshots (the tradeoff reads K alone, so it pays for K alone).
 Case base_wall_case(const Case& c);
 
+// `c` once per seed, `seeds` of them: scene.seed, scene.seed + 1, ...
+std::vector<Case> seed_cases(const Case& c, int seeds);
+
 std::vector<Knob> dem_knobs(const Case& wall);
 std::vector<Knob> dlo_knobs(const Case& dlo);
 // (surface points, fan lines) of the characteristics nets, coarse to fine.

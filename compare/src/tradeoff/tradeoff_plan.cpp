@@ -57,12 +57,8 @@ ScenePlan plan_tradeoff(const Case& c, const TradeoffOptions& options) {
                              static_cast<double>(c.get_int("compare.seeds")));
   plan.add_cost("seeds", seeds, "DEM runs per setting",
                 "--seeds, or compare.seeds (at least 2)");
-  std::vector<Case> base;
-  for (int k = 0; k < static_cast<int>(seeds); ++k) {
-    Case s = base_wall_case(c);
-    s.set("scene.seed", c.get_int("scene.seed") + k);
-    base.push_back(s);
-  }
+  std::vector<Case> base =
+      seed_cases(base_wall_case(c), static_cast<int>(seeds));
   if (c.get_string("compare.phi_source") == "biaxial")
     base.push_back(biaxial_case_for(c));
   plan.add_cost("base_runs_predicted_seconds",
